@@ -1,0 +1,47 @@
+# The two commands of the README: `make book` and `make test`. Both create .venv with the
+# pinned requirements on first use, so a fresh machine needs nothing but Python 3.11.
+SHELL := /bin/bash
+PYTHON ?= python3.11
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+# Sphinx: warnings are errors (-W), every reference must resolve (-n), and all problems are
+# reported before failing (--keep-going). A crashing cell is an error, so it fails too.
+JB_FLAGS := -W -n --keep-going
+JOBS ?= 2
+
+.PHONY: book test lint clean clean-notebooks check-notebooks lab bench venv
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) (set PYTHON=...)"; exit 1; }
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.txt
+	touch $(STAMP)
+
+book: $(STAMP)
+	$(VENV)/bin/jupyter-book build . --builder html $(JB_FLAGS)
+
+test: $(STAMP)
+	$(PY) -m pytest -n $(JOBS) --dist loadfile
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check .
+
+check-notebooks: $(STAMP)
+	$(PY) -m oscillators.notebook_format --check book
+
+clean-notebooks: $(STAMP)
+	$(PY) -m oscillators.notebook_format book
+
+lab: $(STAMP)
+	$(PY) -m pip install --quiet jupyterlab
+	$(VENV)/bin/jupyter lab book/
+
+bench: $(STAMP)
+	for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+clean:
+	rm -rf _build
