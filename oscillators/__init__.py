@@ -25,7 +25,9 @@ from .nonsmooth import *  # noqa: F403
 from .plot import *  # noqa: F403
 from .relaxation import *  # noqa: F403
 from .simulate import *  # noqa: F403
+from .sketches import *  # noqa: F403
 from .stability import *  # noqa: F403
+from .symbolic import *  # noqa: F403
 from .systems import *  # noqa: F403
 
 __version__ = "0.1.0"

@@ -24,7 +24,7 @@ N_FIGURES = 32
 _CHECKS = re.compile(r'<table class="osc-checks" data-checks="([^"]*)"')
 
 
-class coverage_placeholder(nodes.General, nodes.Element):  # noqa: N801 (docutils style)
+class coverage_placeholder(nodes.General, nodes.Element):  # docutils names nodes in lower case
     """Replaced by the coverage tables when the doctree is resolved."""
 
 
