@@ -10,7 +10,7 @@ STAMP := $(VENV)/.installed
 JB_FLAGS := -W -n --keep-going
 JOBS ?= 2
 
-.PHONY: book test lint clean clean-notebooks check-notebooks lab bench venv
+.PHONY: book test lint clean clean-notebooks check-notebooks record-notebooks lab bench venv
 
 venv: $(STAMP)
 
@@ -35,6 +35,10 @@ check-notebooks: $(STAMP)
 
 clean-notebooks: $(STAMP)
 	$(PY) -m oscillators.notebook_format book
+
+# re-run notebooks and store them, recording the outputs of nbval-check-output cells
+record-notebooks: $(STAMP)
+	$(PY) -m oscillators.notebook_format --execute $(or $(NB),book)
 
 lab: $(STAMP)
 	$(PY) -m pip install --quiet jupyterlab

@@ -13,6 +13,7 @@ Examples
 True
 """
 
+from .accuracy import *  # noqa: F403
 from .averaging import *  # noqa: F403
 from .book import *  # noqa: F403
 from .conservative import *  # noqa: F403
@@ -29,5 +30,7 @@ from .sketches import *  # noqa: F403
 from .stability import *  # noqa: F403
 from .symbolic import *  # noqa: F403
 from .systems import *  # noqa: F403
+from .variational import *  # noqa: F403
+from .widgets import *  # noqa: F403
 
 __version__ = "0.1.0"

@@ -33,6 +33,7 @@ from decimal import Decimal, InvalidOperation
 from typing import Any
 
 import sympy
+from sympy.core.function import AppliedUndef
 from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
 __all__ = ["CheckEntry", "CheckFailure", "CheckTable", "printed_tolerance"]
@@ -80,8 +81,13 @@ def printed_tolerance(printed: str) -> float:
     return float(Decimal(5) * Decimal(10) ** (int(exponent) - 1))
 
 
-def _parse_formula(text: str | sympy.Basic) -> sympy.Expr:
-    """A textbook formula typed by the chapter's author as SymPy syntax."""
+def _parse_formula(text: str | sympy.Basic, like: sympy.Basic | None = None) -> sympy.Expr:
+    """A textbook formula typed by the chapter's author as SymPy syntax.
+
+    Names that occur in ``like`` (the computed expression) mean its symbols and functions,
+    with their assumptions, so that ``"3*eps*a**2/8"`` compares with a computed expression in
+    positive symbols ``eps`` and ``a``.
+    """
     if isinstance(text, sympy.Basic):
         return text
     if not isinstance(text, str):
@@ -89,11 +95,14 @@ def _parse_formula(text: str | sympy.Basic) -> sympy.Expr:
     # Author-written strings (not user input): still parsed, never eval'd as Python.
     allowed = {name: getattr(sympy, name) for name in
                ("sqrt", "sin", "cos", "tan", "exp", "log", "pi", "E", "Rational", "asin",
-                "acos", "atan", "besselj", "Abs", "elliptic_k", "oo", "I")}
+                "acos", "atan", "besselj", "Abs", "elliptic_k", "oo", "I", "Derivative")}
     local: dict[str, Any] = dict(allowed)
-    for sym in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text):
-        if sym not in local:
-            local[sym] = sympy.Symbol(sym)
+    if like is not None:
+        local.update({str(sym): sym for sym in like.free_symbols})
+        local.update({f.func.__name__: f.func for f in like.atoms(AppliedUndef)})
+    for name, call in re.findall(r"([A-Za-z_][A-Za-z_0-9]*)\s*(\()?", text):
+        if name not in local:  # unknown names: functions where called, symbols elsewhere
+            local[name] = sympy.Function(name) if call else sympy.Symbol(name)
     return parse_expr(text, local_dict=local, global_dict={"Integer": sympy.Integer,
                       "Float": sympy.Float, "Symbol": sympy.Symbol},
                       transformations=standard_transformations, evaluate=True)
@@ -200,14 +209,15 @@ class CheckTable:
         """Register a closed-form result, compared exactly: ``simplify(t - c) == 0``."""
         if not isinstance(computed, sympy.Basic):
             computed = sympy.sympify(computed, strict=True)
-        target = _parse_formula(textbook if erratum is None else erratum)
-        shown = _parse_formula(textbook)
+        target = _parse_formula(textbook if erratum is None else erratum, computed)
+        shown = _parse_formula(textbook, computed)
         diff = sympy.simplify(sympy.expand(target - computed))
         passed = diff == 0
         self.entries.append(CheckEntry(
             name=name, kind="formula", textbook=str(shown), computed=str(computed),
             target=str(target), tolerance="exact", passed=bool(passed), ref=ref,
-            erratum=None if erratum is None else str(_parse_formula(erratum)), note=note))
+            erratum=None if erratum is None else str(_parse_formula(erratum, computed)),
+            note=note))
 
     def value(
         self, name: str, textbook: Any, computed: Any, *, ref: str = "", note: str = ""

@@ -6,8 +6,10 @@ The one exception is a code cell tagged ``nbval-check-output``: its text output 
 execution count, which nbval needs) is the regression contract that ``pytest --nbval-lax``
 compares against a fresh run.
 
-Run ``python -m oscillators.notebook_format [--check] PATH...`` to normalise (or, with
-``--check``, only report) notebooks; ``make clean-notebooks`` does this for ``book/``.
+Run ``python -m oscillators.notebook_format [--check | --execute] PATH...`` to normalise
+notebooks (``--check``: only report; ``--execute``: run them first, so that the outputs of
+``nbval-check-output`` cells are recorded afresh). ``make clean-notebooks`` normalises
+``book/``.
 
 Examples
 --------
@@ -111,6 +113,18 @@ def dump(nb: dict[str, Any], path: str | pathlib.Path) -> None:
     pathlib.Path(path).write_text(text, encoding="utf-8")
 
 
+def execute(path: str | pathlib.Path, timeout: int = 600) -> dict[str, Any]:
+    """Run a notebook top to bottom in its own folder and return it (as a JSON dict)."""
+    import nbformat
+    from nbclient import NotebookClient
+
+    path = pathlib.Path(path)
+    nb = nbformat.read(path, as_version=4)
+    NotebookClient(nb, timeout=timeout, kernel_name="python3",
+                   resources={"metadata": {"path": str(path.parent)}}).execute()
+    return json.loads(nbformat.writes(nb))
+
+
 def notebooks(root: str | pathlib.Path) -> list[pathlib.Path]:
     """Every notebook below ``root`` (a file is returned as itself), checkpoints excluded."""
     root = pathlib.Path(root)
@@ -125,11 +139,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("paths", nargs="*", default=["book"])
     parser.add_argument("--check", action="store_true", help="report, do not rewrite")
+    parser.add_argument("--execute", action="store_true",
+                        help="execute first, recording the outputs of checked cells")
     args = parser.parse_args(argv)
     bad = 0
     for root in args.paths:
         for path in notebooks(root):
-            nb = load(path)
+            nb = execute(path) if args.execute else load(path)
             found = problems(nb)
             if args.check:
                 for p in found:

@@ -12,8 +12,16 @@ from oscillators.sphinxext import _CHECKS
 
 @pytest.mark.parametrize(
     ("printed", "tol"),
-    [("6.312", 5e-4), ("-1.0718", 5e-5), ("10.1735", 5e-5), ("2", 0.5), ("0.533", 5e-4),
-     ("1.2e-3", 5e-5), ("2.736", 5e-4), ("3.83171", 5e-6)],
+    [
+        ("6.312", 5e-4),
+        ("-1.0718", 5e-5),
+        ("10.1735", 5e-5),
+        ("2", 0.5),
+        ("0.533", 5e-4),
+        ("1.2e-3", 5e-5),
+        ("2.736", 5e-4),
+        ("3.83171", 5e-6),
+    ],
 )
 def test_tolerance_is_half_a_unit_in_the_last_printed_digit(printed, tol):
     assert printed_tolerance(printed) == pytest.approx(tol, rel=1e-12)
@@ -78,8 +86,11 @@ def test_formulas_compare_exactly():
     eps, a = sympy.symbols("eps a")
     t = CheckTable("test")
     t.formula("omega1", "3*eps*a**2/8", sympy.Rational(3, 8) * eps * a**2)
-    t.formula("trig identity", "cos(3*x)", 4 * sympy.cos(sympy.Symbol("x"))**3
-              - 3 * sympy.cos(sympy.Symbol("x")))
+    t.formula(
+        "trig identity",
+        "cos(3*x)",
+        4 * sympy.cos(sympy.Symbol("x")) ** 3 - 3 * sympy.cos(sympy.Symbol("x")),
+    )
     assert t.ok
     t.formula("wrong coefficient", "3*eps*a**2/8", sympy.Rational(3, 7) * eps * a**2)
     assert not t.ok
@@ -111,3 +122,19 @@ def test_html_carries_rows_for_the_coverage_page():
     assert data["page"] == "Section 5.1"
     assert data["entries"][0]["name"] == "period" and data["entries"][0]["passed"] is True
     assert "pass" in t.to_text()
+
+
+def test_formulas_may_contain_functions_and_derivatives():
+    t, g, length = sympy.symbols("t g l")
+    phi = sympy.Function("varphi")(t)
+    t_ = CheckTable("test")
+    t_.formula("pendulum", "Derivative(varphi(t), (t, 2)) + g/l*sin(varphi(t))",
+               phi.diff(t, 2) + g / length * sympy.sin(phi))
+    assert t_.ok
+
+
+def test_formula_names_refer_to_the_computed_symbols_with_their_assumptions():
+    eps, a = sympy.symbols("eps a", positive=True)
+    t_ = CheckTable("test")
+    t_.formula("sqrt needs positivity", "a*sqrt(eps)", sympy.sqrt(eps * a**2))
+    assert t_.ok

@@ -14,8 +14,10 @@ NOTEBOOKS = nbf.notebooks(BOOK)
 CHAPTERS = [p for p in NOTEBOOKS if p.parent.name in ("sections", "exercises")]
 IDS = [str(p.relative_to(ROOT)) for p in NOTEBOOKS]
 SECTION_NAMES = {
-    "5-1-conservative-oscillator", "5-2-dissipative-oscillator",
-    "5-3-self-excited-oscillator", "5-4-weak-and-strong-dissipation",
+    "5-1-conservative-oscillator",
+    "5-2-dissipative-oscillator",
+    "5-3-self-excited-oscillator",
+    "5-4-weak-and-strong-dissipation",
 }
 
 

@@ -11,8 +11,10 @@ from oscillators import symbolic as sym
 
 def test_cos_cube_identity_of_the_textbook():
     tau = sympy.Symbol("tau")
-    assert sympy.simplify(sym.cos_power(3, tau) - (3 * sympy.cos(tau) / 4
-                                                  + sympy.cos(3 * tau) / 4)) == 0
+    assert (
+        sympy.simplify(sym.cos_power(3, tau) - (3 * sympy.cos(tau) / 4 + sympy.cos(3 * tau) / 4))
+        == 0
+    )
 
 
 @given(st.integers(min_value=0, max_value=9), st.floats(min_value=-3, max_value=3))
@@ -39,8 +41,10 @@ def test_cn_ansatz_constants_satisfy_duffing_numerically():
     m = float(r.m.subs(values))
     # residual of x = a cn(bt|m) in Duffing's equation at a few times, by mpmath
     for tt in (0.1, 0.9, 2.3):
+
         def x(s):
             return 1.3 * mpmath.ellipfun("cn", b * s, m=m)
+
         resid = mpmath.diff(x, tt, 2) + x(tt) + 0.7 * x(tt) ** 3
         assert abs(resid) < 1e-10
 

@@ -1,0 +1,84 @@
+"""Interactive explorers for the chapters (ipywidgets).
+
+Each explorer is a pure compute function (elsewhere in the package), a drawing function
+here that returns a matplotlib figure, and a thin widget that redraws when a slider moves.
+In the static HTML the chapter shows the drawing for the default values; run the notebook
+in JupyterLab or Colab to move the sliders.
+
+Examples
+--------
+>>> import matplotlib
+>>> matplotlib.use("Agg")
+>>> fig = draw_duffing_comparison(0.5, 1.0, order=1, t_end=30.0)
+>>> [ax.get_ylabel() for ax in fig.axes]
+['$x$', 'error']
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
+
+from .accuracy import duffing_error_growth
+
+__all__ = ["draw_duffing_comparison", "duffing_explorer"]
+
+
+def draw_duffing_comparison(eps: float, a: float, *, order: int = 1,
+                            t_end: float = 60.0) -> Figure:
+    """Exact Duffing solution against its Lindstedt–Poincaré approximation, and the error.
+
+    The upper panel shows both solutions; the lower one their difference with its running
+    maximum and the drift time ``1/|Δω|`` marked.
+    """
+    g = duffing_error_growth(eps, a, order=order, t_end=t_end, n_points=4001)
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.5, 4.8),
+                                      height_ratios=(2, 1))
+    top.plot(g.t, g.exact, "k-", lw=2, label="exact, $a\\,\\mathrm{cn}(bt, m)$")
+    top.plot(g.t, g.approx, "--", color="C3", lw=1.4, label=f"Lindstedt–Poincaré, order {order}")
+    top.set_ylabel("$x$")
+    top.legend(loc="upper right", fontsize=8)
+    top.set_title(f"$\\varepsilon = {eps:g}$, $a = {a:g}$", fontsize=10)
+    bottom.plot(g.t, g.error, color="0.6", lw=0.8)
+    bottom.plot(g.t, g.envelope, color="C0", lw=1.5, label="running maximum")
+    if g.drift_time <= t_end:
+        bottom.axvline(g.drift_time, color="C2", ls=":", label="$1/|\\Delta\\omega|$")
+    bottom.set_xlabel("$t$")
+    bottom.set_ylabel("error")
+    bottom.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
+                     t_end: float = 60.0) -> Any:
+    """Sliders for ε, a and the order; redraws :func:`draw_duffing_comparison`.
+
+    Returns the widget box; its ``children[-1]`` is the output area.
+    """
+    import ipywidgets as w
+    from IPython.display import display
+
+    s_eps = w.FloatSlider(value=eps, min=-0.9, max=2.0, step=0.05, description="ε")
+    s_a = w.FloatSlider(value=a, min=0.1, max=1.0, step=0.05, description="a")
+    s_order = w.IntSlider(value=order, min=0, max=6, description="order")
+    out = w.Output()
+
+    def redraw(*_: Any) -> None:
+        out.clear_output(wait=True)
+        with out:
+            try:
+                fig = draw_duffing_comparison(s_eps.value, s_a.value, order=s_order.value,
+                                              t_end=t_end)
+            except ValueError as err:  # e.g. softening spring above its separatrix
+                print(f"no periodic solution: {err}")
+                return
+            display(fig)
+            plt.close(fig)
+
+    for s in (s_eps, s_a, s_order):
+        s.observe(redraw, names="value")
+    redraw()
+    return w.VBox([w.HBox([s_eps, s_a, s_order]), out])
