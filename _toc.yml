@@ -5,6 +5,12 @@ parts:
   - caption: Sections
     chapters:
       - file: book/sections/5-1-conservative-oscillator
+  - caption: Exercises
+    chapters:
+      - file: book/exercises/exercise-5-01
+      - file: book/exercises/exercise-5-02
+      - file: book/exercises/exercise-5-03
+      - file: book/exercises/exercise-5-04
   - caption: About this book
     chapters:
       - file: book/coverage

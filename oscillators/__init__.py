@@ -15,12 +15,14 @@ True
 
 from .accuracy import *  # noqa: F403
 from .averaging import *  # noqa: F403
+from .bifurcation import *  # noqa: F403
 from .book import *  # noqa: F403
 from .conservative import *  # noqa: F403
 from .cycles import *  # noqa: F403
 from .exact import *  # noqa: F403
 from .lienard import *  # noqa: F403
 from .lindstedt import *  # noqa: F403
+from .manifolds import *  # noqa: F403
 from .models import *  # noqa: F403
 from .nonsmooth import *  # noqa: F403
 from .plot import *  # noqa: F403

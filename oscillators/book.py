@@ -220,13 +220,40 @@ class CheckTable:
             note=note))
 
     def value(
-        self, name: str, textbook: Any, computed: Any, *, ref: str = "", note: str = ""
+        self, name: str, textbook: Any, computed: Any, *, ref: str = "",
+        erratum: Any = None, note: str = "",
     ) -> None:
-        """Register a non-numeric result (a type such as ``"saddle"``, a count, a bool)."""
+        """Register a non-numeric result (a type such as ``"saddle"``, a count, a bool).
+
+        With ``erratum``, the computed result is compared with the corrected value.
+        """
+        target = textbook if erratum is None else erratum
         self.entries.append(CheckEntry(
             name=name, kind="value", textbook=str(textbook), computed=str(computed),
-            target=str(textbook), tolerance="equal", passed=bool(textbook == computed),
-            ref=ref, note=note))
+            target=str(target), tolerance="equal", passed=bool(target == computed),
+            ref=ref, erratum=None if erratum is None else str(erratum), note=note))
+
+    def agree(
+        self, name: str, reference: float, computed: float, *, rel: float | None = None,
+        abs_tol: float | None = None, ref: str = "", note: str = "",
+    ) -> None:
+        """Register a cross-check: two independent computations of a value that agree.
+
+        Not a textbook value, so it is marked as a cross-check in the table. Give ``rel``
+        and/or ``abs_tol`` (at least one), and say in ``note`` what the two methods are.
+        """
+        if rel is None and abs_tol is None:
+            raise ValueError("agree needs a tolerance: give rel and/or abs_tol")
+        r = _finite_float("reference", reference)
+        c = _finite_float("computed", computed)
+        tol = max(0.0 if rel is None else float(rel) * abs(r),
+                  0.0 if abs_tol is None else float(abs_tol))
+        parts = ([f"rel {rel:g}"] if rel is not None else []) + (
+            [f"abs {abs_tol:g}"] if abs_tol is not None else [])
+        self.entries.append(CheckEntry(
+            name=name, kind="cross-check", textbook=f"(cross-check) {_fmt(r)}",
+            computed=_fmt(c), target=_fmt(r), tolerance=" or ".join(parts),
+            passed=bool(abs(c - r) <= tol), ref=ref, note=note))
 
     @staticmethod
     def _target(spec: Any, rel: float | None) -> tuple[float, float, str]:

@@ -138,3 +138,23 @@ def test_formula_names_refer_to_the_computed_symbols_with_their_assumptions():
     t_ = CheckTable("test")
     t_.formula("sqrt needs positivity", "a*sqrt(eps)", sympy.sqrt(eps * a**2))
     assert t_.ok
+
+
+def test_value_with_an_erratum_compares_with_the_correction():
+    t = CheckTable("test")
+    t.value("bifurcation", "saddle-node", "pitchfork", erratum="pitchfork")
+    assert t.ok and t.entries[0].erratum == "pitchfork"
+    t.value("bifurcation", "saddle-node", "saddle-node", erratum="pitchfork")
+    assert not t.ok
+
+
+def test_cross_checks_need_a_tolerance_and_can_fail():
+    t = CheckTable("test")
+    t.agree("period: simulation vs quadrature", 6.3116, 6.31160001, rel=1e-8)
+    assert t.ok and t.entries[0].kind == "cross-check"
+    t.agree("too far", 6.3116, 6.3117, rel=1e-8)
+    assert not t.ok
+    with pytest.raises(ValueError, match="tolerance"):
+        t.agree("no tolerance", 1.0, 1.0)
+    with pytest.raises(ValueError, match="reference"):
+        t.agree("nan", float("nan"), 1.0, rel=1e-3)

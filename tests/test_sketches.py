@@ -29,7 +29,7 @@ def test_spring_spans_its_end_points():
 
 
 def test_bad_arguments():
-    fig, ax = plt.subplots()
+    _, ax = plt.subplots()
     with pytest.raises(ValueError, match="coils"):
         sketches.spring(ax, (0, 0), (2, 0), coils=0)
     with pytest.raises(ValueError, match="apart"):
