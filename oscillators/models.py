@@ -90,7 +90,9 @@ def _function_of_x(obj: Any, name: str, nderiv: int) -> tuple[list[Callable | No
     """
     if isinstance(obj, (sp.Basic, int, float)):
         expr = _sym(sp.sympify(obj), name, ("x",))
-        x = next((s for s in expr.free_symbols if s.name == "x"), sp.Symbol("x"))
+        # a real x, so that e.g. d|x|/dx = sign(x) can be turned into numpy code
+        x = sp.Symbol("x", real=True)
+        expr = expr.subs({s: x for s in expr.free_symbols if s.name == "x"})
         derivs = [sp.diff(expr, x, k) for k in range(nderiv + 1)]
         return [_lambdify(d, ("x",)) for d in derivs], expr
     if callable(obj):

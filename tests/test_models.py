@@ -247,3 +247,13 @@ BAD = [
 def test_bad_parameters_raise(factory, args, name) -> None:
     with pytest.raises(ValueError, match=name):
         factory(*args)
+
+
+def test_lienard_system_with_abs_and_a_plain_symbol():
+    # |x| in f (textbook Exercise 5.10); a plain Symbol("x") must work as well as a real one
+    x = sp.Symbol("x")
+    s = osc.lienard_system(0.5 * (sp.Abs(x) - 1), x)
+    assert float(s.accel(-2.0, 1.0)) == pytest.approx(-0.5 * (2 - 1) * 1.0 + 2.0)
+    dfdx, dfdv = s.jac(-2.0, 1.0)
+    assert float(dfdx) == pytest.approx(-0.5 * (-1.0) * 1.0 - 1.0)
+    assert float(dfdv) == pytest.approx(-0.5)
