@@ -25,7 +25,7 @@ book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . --builder html $(JB_FLAGS)
 
 test: $(STAMP)
-	$(PY) -m pytest -n $(JOBS) --dist loadfile
+	$(PY) -m pytest -n $(JOBS) --dist loadfile -rs
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
@@ -49,3 +49,9 @@ bench: $(STAMP)
 
 clean:
 	rm -rf _build
+
+# the student edition in _student/: exercise solutions removed, answer cells with checkers
+# added, HTML built with the same flags; other values e.g. STUDENT_ARGS="--set 5.3:eps=0.2"
+.PHONY: student
+student: $(STAMP)
+	$(PY) -m oscillators.student --jb-flags="$(JB_FLAGS)" $(STUDENT_ARGS)
