@@ -64,7 +64,17 @@ sphinx:
     - sphinx_exercise
     - sphinx_proof
     - oscillators.sphinxext
+    # MathJax 3 served from _static (the pages must render with the network off)
+    - sphinx-mathjax-offline
   config:
+    # The explorers' widget views are not embedded in the static pages (their cells are
+    # tagged remove-output; they need a live kernel), so require.js and the widget manager
+    # are not loaded from a CDN.
+    nb_ipywidgets_js: {}
+    # figures are drawn on white: keep the light theme (also avoids the theme's console
+    # error "Got invalid theme mode" on a first visit)
+    html_context:
+      default_mode: light
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true

@@ -5,12 +5,16 @@ parts:
   - caption: Sections
     chapters:
       - file: book/sections/5-1-conservative-oscillator
+      - file: book/sections/5-2-dissipative-oscillator
   - caption: Exercises
     chapters:
       - file: book/exercises/exercise-5-01
       - file: book/exercises/exercise-5-02
       - file: book/exercises/exercise-5-03
       - file: book/exercises/exercise-5-04
+      - file: book/exercises/exercise-5-05
+      - file: book/exercises/exercise-5-06
   - caption: About this book
     chapters:
+      - file: book/instructors
       - file: book/coverage

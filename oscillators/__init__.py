@@ -13,12 +13,14 @@ Examples
 True
 """
 
+from . import check as check  # answer checkers: osc.check.exercise_5_3_period(...)
 from .accuracy import *  # noqa: F403
 from .averaging import *  # noqa: F403
 from .bifurcation import *  # noqa: F403
 from .book import *  # noqa: F403
 from .conservative import *  # noqa: F403
 from .cycles import *  # noqa: F403
+from .dissipative_plots import *  # noqa: F403
 from .exact import *  # noqa: F403
 from .lienard import *  # noqa: F403
 from .lindstedt import *  # noqa: F403
@@ -34,5 +36,6 @@ from .symbolic import *  # noqa: F403
 from .systems import *  # noqa: F403
 from .variational import *  # noqa: F403
 from .widgets import *  # noqa: F403
+from .widgets_dissipative import *  # noqa: F403
 
 __version__ = "0.1.0"

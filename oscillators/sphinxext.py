@@ -162,6 +162,25 @@ def _resolve(app: Sphinx, doctree: nodes.document, fromdoc: str) -> None:
         node.replace_self(out)
 
 
+def _dedupe_scripts(app: Sphinx, pagename: str, templatename: str, context: dict[str, Any],
+                    doctree: Any) -> None:
+    """Drop repeated inline scripts from a page.
+
+    sphinx-thebe registers its configuration script once per read of the documents, and a
+    page that declares ``const THEBE_JS_URL`` twice logs an error in the browser console.
+    """
+    seen, kept = set(), []
+    for script in context.get("script_files", []):
+        attributes = getattr(script, "attributes", {})
+        key = (str(getattr(script, "filename", None) or ""), tuple(sorted(attributes.items())))
+        if key not in seen:
+            seen.add(key)
+            kept.append(script)
+    if "script_files" in context:  # in place: later handlers (MathJax) append to this list
+        context["script_files"][:] = kept
+
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     """Register the directive and the event handlers."""
     app.add_node(coverage_placeholder)
@@ -170,5 +189,6 @@ def setup(app: Sphinx) -> dict[str, Any]:
     app.connect("env-purge-doc", _purge)
     app.connect("env-merge-info", _merge)
     app.connect("doctree-resolved", _resolve)
+    app.connect("html-page-context", _dedupe_scripts, priority=100)  # before the theme
     return {"version": "0.1", "parallel_read_safe": True, "parallel_write_safe": True,
             "env_version": 1}
