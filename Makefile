@@ -44,8 +44,10 @@ lab: $(STAMP)
 	$(PY) -m pip install --quiet jupyterlab
 	$(VENV)/bin/jupyter lab book/
 
+# one table: clean build, rebuilds, make test, slowest notebooks, package ratios
+# (BENCH_ARGS=--record writes it into benchmarks/README.md)
 bench: $(STAMP)
-	for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+	$(PY) benchmarks/bench_build.py $(BENCH_ARGS)
 
 clean:
 	rm -rf _build

@@ -10,8 +10,10 @@ number with its verdict. It is generated at build time from the notebooks themse
 
 from __future__ import annotations
 
+import hashlib
 import html
 import json
+import pathlib
 import re
 from typing import Any
 
@@ -181,12 +183,35 @@ def _dedupe_scripts(app: Sphinx, pagename: str, templatename: str, context: dict
 
 
 
+def package_hash() -> str:
+    """A hash of the package's source: the notebooks' results depend on it."""
+    digest = hashlib.sha256()
+    for path in sorted(pathlib.Path(__file__).resolve().parent.glob("*.py")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
+
+
+def _outdated_by_package(app: Sphinx, env: BuildEnvironment, added: set[str],
+                         changed: set[str], removed: set[str]) -> list[str]:
+    """Re-execute every notebook when the package changed since the last build.
+
+    Sphinx rebuilds incrementally from the pages' own modification times; a change in
+    ``oscillators`` alone would otherwise leave old numbers and figures in place.
+    """
+    current = package_hash()
+    if getattr(env, "osc_package_hash", None) == current:
+        return []
+    env.osc_package_hash = current
+    return [doc for doc in env.found_docs if str(env.doc2path(doc)).endswith(".ipynb")]
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     """Register the directive and the event handlers."""
     app.add_node(coverage_placeholder)
     app.add_directive("coverage-table", CoverageTable)
     app.connect("doctree-read", _collect_checks)
     app.connect("env-purge-doc", _purge)
+    app.connect("env-get-outdated", _outdated_by_package)
     app.connect("env-merge-info", _merge)
     app.connect("doctree-resolved", _resolve)
     app.connect("html-page-context", _dedupe_scripts, priority=100)  # before the theme

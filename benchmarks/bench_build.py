@@ -1,0 +1,124 @@
+"""Build and test speed of the book, measured in one run on a fresh clone.
+
+Measures, in a clone of the committed repository (reusing this checkout's .venv, so that
+installing packages is not part of any timing):
+
+1. a clean build with every notebook executed (``make book``),
+2. a rebuild with nothing changed,
+3. a rebuild after one notebook was touched,
+4. ``make test``,
+5. the five slowest notebooks (from the clean build's log),
+
+then runs the package benchmarks (stacked ensemble vs loop, stiff limit cycle vs plain Radau,
+Lindstedt order 8) and prints their ratio lines. ``--record`` writes the table, with the
+date, into benchmarks/README.md.
+
+Usage: ``python benchmarks/bench_build.py [--record] [--skip-test]`` (``make bench`` runs it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+GOALS = {"clean build": 90.0, "rebuild, nothing changed": 15.0,
+         "rebuild, one notebook touched": 25.0, "make test": 180.0}
+PER_NOTEBOOK = 10.0
+TOUCHED = "book/sections/5-1-conservative-oscillator.ipynb"
+
+
+def run(cmd: list[str], cwd: pathlib.Path) -> tuple[float, str]:
+    start = time.perf_counter()
+    out = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True,
+                         env={**os.environ, "CI": ""})
+    elapsed = time.perf_counter() - start
+    if out.returncode != 0:
+        sys.stderr.write(out.stdout[-4000:] + out.stderr[-4000:])
+        raise SystemExit(f"failed: {' '.join(cmd)} (exit {out.returncode})")
+    return elapsed, out.stdout + out.stderr
+
+
+def make(target: str, cwd: pathlib.Path) -> tuple[float, str]:
+    # -o: treat the venv stamp as up to date, so that no pip install runs inside a timing
+    return run(["make", "-o", ".venv/.installed", target], cwd)
+
+
+def slowest(log: str, n: int = 5) -> list[tuple[str, float]]:
+    found = re.findall(r"([^\s/]+\.ipynb): Executed notebook in ([\d.]+) seconds", log)
+    return sorted(((name, float(t)) for name, t in found), key=lambda p: -p[1])[:n]
+
+
+def package_benchmarks() -> list[str]:
+    lines = []
+    patterns = {"bench_ensemble.py": r"speed ratio.*", "bench_limit_cycle.py": r".*ratio.*x.*",
+                "bench_lindstedt.py": r"order  8:.*|highest order.*"}
+    for script, pattern in patterns.items():
+        _, out = run([sys.executable, str(ROOT / "benchmarks" / script)], ROOT)
+        for line in out.splitlines():
+            if re.match(pattern, line.strip()):
+                lines.append(f"{script}: {line.strip()}")
+    return lines
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--record", action="store_true", help="write benchmarks/README.md")
+    parser.add_argument("--skip-test", action="store_true", help="do not time make test")
+    args = parser.parse_args()
+    rows: list[tuple[str, float, float | None]] = []
+    with tempfile.TemporaryDirectory(prefix="bench-book-") as tmp:
+        clone = pathlib.Path(tmp) / "repo"
+        subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
+        os.symlink(ROOT / ".venv", clone / ".venv")
+        t, log = make("book", clone)
+        rows.append(("clean build", t, GOALS["clean build"]))
+        t, _ = make("book", clone)
+        rows.append(("rebuild, nothing changed", t, GOALS["rebuild, nothing changed"]))
+        (clone / TOUCHED).touch()
+        t, _ = make("book", clone)
+        rows.append(("rebuild, one notebook touched", t, GOALS["rebuild, one notebook touched"]))
+        if not args.skip_test:
+            t, _ = make("test", clone)
+            rows.append(("make test", t, GOALS["make test"]))
+        shutil.rmtree(clone / "_build", ignore_errors=True)
+    notebooks = slowest(log)
+    extra = package_benchmarks()
+
+    width = max(len(r[0]) for r in rows)
+    lines = [f"| {'measurement':<{width}} | seconds | goal | met |",
+             f"| {'-' * width} | ------: | ---: | --- |"]
+    for name, t, goal in rows:
+        met = "yes" if goal is None or t <= goal else "NO"
+        lines.append(f"| {name:<{width}} | {t:7.1f} | {goal:4.0f} | {met} |")
+    lines.append("")
+    lines.append(f"Five slowest notebooks in the clean build (goal: each <= {PER_NOTEBOOK:g} s):")
+    lines.append("")
+    for name, t in notebooks:
+        lines.append(f"- {name}: {t:.1f} s{'' if t <= PER_NOTEBOOK else '  (over budget)'}")
+    lines.append("")
+    lines.append("Package benchmarks (ratios measured side by side in one run):")
+    lines.append("")
+    lines.extend(f"- {line}" for line in extra)
+    table = "\n".join(lines)
+    print(table)
+    if args.record:
+        readme = ROOT / "benchmarks" / "README.md"
+        stamp = datetime.date.today().isoformat()
+        head = readme.read_text().split("<!-- results -->")[0] if readme.exists() else ""
+        readme.write_text(f"{head}<!-- results -->\n\n## Measured {stamp} on {os.cpu_count()} "
+                          f"cores\n\n{table}\n")
+        print(f"recorded in {readme}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
