@@ -6,6 +6,7 @@ parts:
     chapters:
       - file: book/sections/5-1-conservative-oscillator
       - file: book/sections/5-2-dissipative-oscillator
+      - file: book/sections/5-3-self-excited-oscillator
   - caption: Exercises
     chapters:
       - file: book/exercises/exercise-5-01
@@ -14,6 +15,9 @@ parts:
       - file: book/exercises/exercise-5-04
       - file: book/exercises/exercise-5-05
       - file: book/exercises/exercise-5-06
+      - file: book/exercises/exercise-5-07
+      - file: book/exercises/exercise-5-08
+      - file: book/exercises/exercise-5-09
   - caption: About this book
     chapters:
       - file: book/instructors

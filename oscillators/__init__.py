@@ -29,6 +29,7 @@ from .models import *  # noqa: F403
 from .nonsmooth import *  # noqa: F403
 from .plot import *  # noqa: F403
 from .relaxation import *  # noqa: F403
+from .self_excited import *  # noqa: F403
 from .simulate import *  # noqa: F403
 from .sketches import *  # noqa: F403
 from .stability import *  # noqa: F403
@@ -37,5 +38,6 @@ from .systems import *  # noqa: F403
 from .variational import *  # noqa: F403
 from .widgets import *  # noqa: F403
 from .widgets_dissipative import *  # noqa: F403
+from .widgets_self_excited import *  # noqa: F403
 
 __version__ = "0.1.0"
