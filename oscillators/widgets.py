@@ -19,11 +19,18 @@ from __future__ import annotations
 from typing import Any
 
 import matplotlib.pyplot as plt
+import numpy as np
 from matplotlib.figure import Figure
 
 from .accuracy import duffing_error_growth
 
-__all__ = ["draw_duffing_comparison", "duffing_explorer"]
+__all__ = [
+    "draw_duffing_comparison",
+    "draw_hoop",
+    "duffing_explorer",
+    "hoop_explorer",
+    "hoop_levels",
+]
 
 
 def draw_duffing_comparison(eps: float, a: float, *, order: int = 1,
@@ -82,3 +89,58 @@ def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
         s.observe(redraw, names="value")
     redraw()
     return w.VBox([w.HBox([s_eps, s_a, s_order]), out])
+
+
+def hoop_levels(omega: float) -> list[float]:
+    """Energy levels that show every kind of orbit of the bead on the hoop at spin ``omega``.
+
+    Two levels inside the deepest well, every saddle level (separatrices) and one level above
+    the highest saddle (the bead goes round the hoop).
+
+    Examples
+    --------
+    >>> [round(e, 4) for e in hoop_levels(0.5)]
+    [-0.3375, -0.7375, 1.0625, 1.3625]
+    """
+    from .conservative import critical_points
+    from .models import rotating_hoop
+
+    points = critical_points(rotating_hoop(omega), (-np.pi - 0.5, np.pi + 0.5))
+    bottom = min(p.energy for p in points if p.kind == "centre")
+    saddles = sorted({round(p.energy, 12) for p in points if p.kind == "saddle"})
+    if not saddles:  # pragma: no cover - the hoop always has a saddle at theta = pi
+        raise ValueError("no saddle found on the hoop")
+    low = saddles[0]
+    return [bottom + 0.3 * (low - bottom), bottom + 0.1 * (low - bottom),
+            *saddles, saddles[-1] + 0.3]
+
+
+def draw_hoop(omega: float) -> Figure:
+    """Modified potential and phase portrait of the bead on the hoop at spin ``omega``."""
+    from .models import rotating_hoop
+    from .plot import potential_and_portrait
+
+    fig = potential_and_portrait(rotating_hoop(omega), hoop_levels(omega),
+                                 xlim=(-np.pi, np.pi), figsize=(6.0, 6.0))
+    fig.axes[0].set_title(f"$\\omega = {omega:g}$", fontsize=10)
+    return fig
+
+
+def hoop_explorer(omega: float = 2.0) -> Any:
+    """A slider for the spin rate ω of the hoop; redraws :func:`draw_hoop`."""
+    import ipywidgets as w
+    from IPython.display import display
+
+    s_omega = w.FloatSlider(value=omega, min=0.0, max=3.0, step=0.05, description="ω")
+    out = w.Output()
+
+    def redraw(*_: Any) -> None:
+        out.clear_output(wait=True)
+        with out:
+            fig = draw_hoop(s_omega.value)
+            display(fig)
+            plt.close(fig)
+
+    s_omega.observe(redraw, names="value")
+    redraw()
+    return w.VBox([w.HBox([s_omega]), out])

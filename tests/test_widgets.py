@@ -49,3 +49,34 @@ def test_drawing_has_both_panels_and_refuses_bad_input():
     plt.close(fig)
     with pytest.raises(ValueError):
         widgets.draw_duffing_comparison(0.5, -1.0)
+
+
+@pytest.mark.parametrize("omega", [0.5, 1.5, 2.0, 3.0])
+def test_hoop_levels_include_the_separatrices_of_the_closed_form(omega):
+    # U(theta) = -cos(theta) + omega^2/4 cos(2 theta): saddle at pi, and at 0 when omega > 1
+    levels = widgets.hoop_levels(omega)
+    saddles = [1 + omega**2 / 4] + ([-1 + omega**2 / 4] if omega > 1 else [])
+    for s in saddles:
+        assert min(abs(level - s) for level in levels) < 1e-9
+    # bottom of the wells: theta = 0, or cos(theta) = 1/omega^2 past the fork
+    bottom = -1 + omega**2 / 4 if omega <= 1 else -1 / (2 * omega**2) - omega**2 / 4
+    assert bottom < min(levels) < min(saddles)  # closed orbits inside the wells
+    assert max(levels) > max(saddles)  # one level above: motion round the hoop
+
+
+def test_hoop_explorer_redraws_on_the_slider(monkeypatch):
+    seen = []
+    monkeypatch.setattr(widgets, "draw_hoop", lambda omega: seen.append(omega) or plt.figure())
+    box = widgets.hoop_explorer(omega=2.0)
+    (slider,) = box.children[0].children
+    slider.value = 0.5
+    assert seen == [2.0, 0.5]
+    plt.close("all")
+
+
+def test_draw_hoop_has_the_two_panels():
+    fig = widgets.draw_hoop(2.0)
+    assert len(fig.axes) == 2
+    plt.close(fig)
+    with pytest.raises(ValueError):
+        widgets.draw_hoop(float("nan"))
