@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import html
 import json
-import math
 import re
 from dataclasses import dataclass, field
 from decimal import Decimal, InvalidOperation
@@ -35,6 +34,8 @@ from typing import Any
 import sympy
 from sympy.core.function import AppliedUndef
 from sympy.parsing.sympy_parser import parse_expr, standard_transformations
+
+from . import _validate
 
 __all__ = ["CheckEntry", "CheckFailure", "CheckTable", "printed_tolerance"]
 
@@ -187,7 +188,7 @@ class CheckTable:
         note : str
             A remark shown in the table.
         """
-        value = _finite_float("computed", computed)
+        value = _validate.finite("computed", computed)
         target_spec = textbook if erratum is None else erratum
         target, tol, tol_text = self._target(target_spec, rel)
         passed = abs(value - target) <= tol
@@ -244,8 +245,8 @@ class CheckTable:
         """
         if rel is None and abs_tol is None:
             raise ValueError("agree needs a tolerance: give rel and/or abs_tol")
-        r = _finite_float("reference", reference)
-        c = _finite_float("computed", computed)
+        r = _validate.finite("reference", reference)
+        c = _validate.finite("computed", computed)
         tol = max(0.0 if rel is None else float(rel) * abs(r),
                   0.0 if abs_tol is None else float(abs_tol))
         parts = ([f"rel {rel:g}"] if rel is not None else []) + (
@@ -266,7 +267,7 @@ class CheckTable:
                 f"exact value (int or SymPy expression), not the float {spec!r}")
         if isinstance(spec, (int, sympy.Basic, str)):
             exact = _parse_formula(spec) if isinstance(spec, str) else sympy.sympify(spec)
-            target = _finite_float("textbook", exact.evalf(30))
+            target = _validate.finite("textbook", exact.evalf(30))
             r = 1e-9 if rel is None else float(rel)
             return target, r * max(1.0, abs(target)), f"rel {r:g} (exact)"
         raise ValueError(f"unsupported textbook value {spec!r}")
@@ -330,16 +331,6 @@ class CheckTable:
         if not self.ok:
             names = ", ".join(e.name for e in self.failures)
             raise CheckFailure(f"{len(self.failures)} check(s) failed on {self.page}: {names}")
-
-
-def _finite_float(name: str, value: Any) -> float:
-    try:
-        out = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(out):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return out
 
 
 def _fmt_spec(spec: Any) -> str:

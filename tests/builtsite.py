@@ -41,8 +41,8 @@ def chromium_path() -> str | None:
     return None
 
 
-def chapter_pages() -> list[str]:
-    """The pages of the table of contents, as paths relative to the site ('book/intro.html')."""
+def toc_files() -> list[str]:
+    """Every file of ``_toc.yml`` (root first), without suffix: ``book/intro``, ..."""
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
     files = [toc["root"]]
 
@@ -56,5 +56,10 @@ def chapter_pages() -> list[str]:
             for item in node:
                 walk(item)
 
-    walk(toc.get("parts", toc.get("chapters", [])))
-    return [f + ".html" for f in files]
+    walk({k: v for k, v in toc.items() if k != "root"})
+    return files
+
+
+def chapter_pages() -> list[str]:
+    """The pages of the table of contents, as paths relative to the site ('book/intro.html')."""
+    return [f + ".html" for f in toc_files()]

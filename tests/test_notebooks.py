@@ -4,7 +4,7 @@ import pathlib
 import re
 
 import pytest
-import yaml
+from builtsite import toc_files
 
 from oscillators import notebook_format as nbf
 
@@ -19,24 +19,6 @@ SECTION_NAMES = {
     "5-3-self-excited-oscillator",
     "5-4-weak-and-strong-dissipation",
 }
-
-
-def toc_files():
-    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    files = [toc["root"]]
-
-    def walk(node):
-        if isinstance(node, dict):
-            if "file" in node:
-                files.append(node["file"])
-            for value in node.values():
-                walk(value)
-        elif isinstance(node, list):
-            for item in node:
-                walk(item)
-
-    walk({k: v for k, v in toc.items() if k != "root"})
-    return files
 
 
 def code_cells(nb):
