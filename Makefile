@@ -22,6 +22,7 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $(STAMP)
 
 book: $(STAMP)
+	$(PY) -m oscillators.execute .
 	$(VENV)/bin/jupyter-book build . --builder html $(JB_FLAGS)
 
 test: $(STAMP)

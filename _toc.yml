@@ -7,6 +7,7 @@ parts:
       - file: book/sections/5-1-conservative-oscillator
       - file: book/sections/5-2-dissipative-oscillator
       - file: book/sections/5-3-self-excited-oscillator
+      - file: book/sections/5-4-weak-and-strong-dissipation
   - caption: Exercises
     chapters:
       - file: book/exercises/exercise-5-01
@@ -18,6 +19,9 @@ parts:
       - file: book/exercises/exercise-5-07
       - file: book/exercises/exercise-5-08
       - file: book/exercises/exercise-5-09
+      - file: book/exercises/exercise-5-10
+      - file: book/exercises/exercise-5-11
+      - file: book/exercises/exercise-5-12
   - caption: About this book
     chapters:
       - file: book/instructors

@@ -15,6 +15,7 @@ True
 
 from . import check as check  # answer checkers: osc.check.exercise_5_3_period(...)
 from .accuracy import *  # noqa: F403
+from .asymptotics import *  # noqa: F403
 from .averaging import *  # noqa: F403
 from .bifurcation import *  # noqa: F403
 from .book import *  # noqa: F403
@@ -37,6 +38,7 @@ from .symbolic import *  # noqa: F403
 from .systems import *  # noqa: F403
 from .variational import *  # noqa: F403
 from .widgets import *  # noqa: F403
+from .widgets_asymptotic import *  # noqa: F403
 from .widgets_dissipative import *  # noqa: F403
 from .widgets_self_excited import *  # noqa: F403
 

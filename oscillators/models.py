@@ -596,10 +596,13 @@ def weakly_nonlinear(f: Any, eps: float) -> WeaklyNonlinear:
     eps = val.finite("eps", eps)
     if isinstance(f, (sp.Basic, int, float)):
         expr = _sym(sp.sympify(f), "f", ("x", "v"))
-        fn = _lambdify(expr, ("x", "v"))
-        syms = {s.name: s for s in expr.free_symbols}
-        fx = _lambdify(sp.diff(expr, syms["x"]) if "x" in syms else sp.S(0), ("x", "v"))
-        fv = _lambdify(sp.diff(expr, syms["v"]) if "v" in syms else sp.S(0), ("x", "v"))
+        # real symbols for the numerics, so that e.g. d|x|/dx = sign(x) becomes numpy code;
+        # f_expr keeps the caller's symbols
+        real = expr.subs({s: sp.Symbol(s.name, real=True) for s in expr.free_symbols})
+        fn = _lambdify(real, ("x", "v"))
+        syms = {s.name: s for s in real.free_symbols}
+        fx = _lambdify(sp.diff(real, syms["x"]) if "x" in syms else sp.S(0), ("x", "v"))
+        fv = _lambdify(sp.diff(real, syms["v"]) if "v" in syms else sp.S(0), ("x", "v"))
         jac = lambda x, v: (-1.0 + eps * fx(x, v), eps * fv(x, v))  # noqa: E731
         names = {sym: r"\dot x" for sym in expr.free_symbols if sym.name == "v"}
         eq = rf"\ddot x + x = {eps:g}\,\left({sp.latex(expr, symbol_names=names)}\right)"

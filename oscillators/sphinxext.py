@@ -198,6 +198,12 @@ def _outdated_by_package(app: Sphinx, env: BuildEnvironment, added: set[str],
     Sphinx rebuilds incrementally from the pages' own modification times; a change in
     ``oscillators`` alone would otherwise leave old numbers and figures in place.
     """
+    nb_config = getattr(env, "mystnb_config", None)  # myst-nb resolves the cache's path
+    cache = getattr(nb_config, "execution_cache_path", "")
+    if getattr(nb_config, "execution_mode", "") == "cache" and cache:
+        from .execute import fresh_cache
+
+        fresh_cache(cache)  # cached outputs computed by other package code are dropped
     current = package_hash()
     if getattr(env, "osc_package_hash", None) == current:
         return []

@@ -607,6 +607,9 @@ def build_student_edition(
     jb = jupyter_book or str(Path(sys.executable).with_name("jupyter-book"))
     if not Path(jb).exists():
         jb = shutil.which("jupyter-book") or jb
+    from .execute import execute  # the notebooks two at a time into the build's cache
+
+    execute(out)
     cmd = [jb, "build", str(out), "--builder", "html", *flags]
     print("+", " ".join(cmd), flush=True)
     status = subprocess.run(cmd, check=False).returncode

@@ -257,3 +257,14 @@ def test_lienard_system_with_abs_and_a_plain_symbol():
     dfdx, dfdv = s.jac(-2.0, 1.0)
     assert float(dfdx) == pytest.approx(-0.5 * (-1.0) * 1.0 - 1.0)
     assert float(dfdv) == pytest.approx(-0.5)
+
+
+def test_weakly_nonlinear_with_abs_and_plain_symbols():
+    # textbook Exercise 5.10 as x'' + x = mu (1 - |x|) x'
+    x, v = sp.symbols("x v")
+    s = osc.weakly_nonlinear((1 - sp.Abs(x)) * v, 0.5)
+    assert float(s.accel(-2.0, 1.0)) == pytest.approx(2.0 + 0.5 * (1 - 2.0) * 1.0)
+    dfdx, dfdv = s.jac(-2.0, 1.0)
+    assert float(dfdx) == pytest.approx(-1.0 + 0.5 * 1.0)  # d|x|/dx = -1 at x = -2
+    assert float(dfdv) == pytest.approx(0.5 * (1 - 2.0))
+    assert s.f_expr.free_symbols == {x, v}  # the caller's symbols are kept

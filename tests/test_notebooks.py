@@ -110,3 +110,14 @@ def test_textbook_figure_captions_name_the_figure():
             assert caption.startswith(f"Textbook Fig. 5.{m.group(1)} "), (path, name, caption)
         else:  # figures of our own must not look like textbook ones
             assert not caption.startswith("Textbook Fig."), (path, name)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_explorer_cells_run_only_live(path):
+    # An ipywidgets explorer needs a live front end; executed headless (book build, nbval)
+    # nbclient was seen to stall for a whole cell timeout after one. The static default
+    # figure is drawn by the cell before it; the widgets are tested headlessly in tests/.
+    for cell in code_cells(nbf.load(path)):
+        if "_explorer(" in source(cell):
+            tags = cell["metadata"].get("tags", [])
+            assert "skip-execution" in tags and "nbval-skip" in tags, source(cell)[:60]

@@ -160,6 +160,14 @@ class Fingerprints:
             allowed_text += [_src(c) for c in student.question_cells(exercise, qs)]
         if (root / "_build" / "html").is_dir():
             names |= built_check_names(root / "_build" / "html")
+            # executed outputs of the pages without solutions (e.g. a section's SymPy
+            # LaTeX) are not in the stored notebooks, but they are public all the same
+            site = root / "_build" / "html" / "book"
+            for page in [*sorted((site / "sections").glob("*.html")),
+                         site / "intro.html", site / "instructors.html"]:
+                if page.exists():
+                    text = re.sub(r"<[^>]+>", " ", page.read_text(encoding="utf-8"))
+                    allowed_text.append(html.unescape(text))
         allowed_ws = [words(t) for t in allowed_text]
         self.allowed = {n: set().union(*(windows(ws, n) for ws in allowed_ws)) for n in SIZES}
         self.forbidden: dict[tuple[str, ...], str] = {}

@@ -1,0 +1,182 @@
+"""Explorers for the asymptotic methods of textbook Sec. 5.4 (ipywidgets).
+
+Two pictures, each a pure drawing function plus a thin slider wrapper:
+
+* :func:`draw_envelope_comparison` / :func:`envelope_explorer`: a simulated
+  ``x'' + x = eps*f(x, x')`` with the amplitude ``a(eps*t)`` of the averaging method drawn
+  as a dashed envelope (small ``eps``);
+* :func:`draw_relaxation_comparison` / :func:`relaxation_explorer`: the numerical limit
+  cycle of ``x'' + x + mu*phi(x)*x' = 0`` against the slow–fast cycle of the relaxation
+  analysis (large ``mu``), in ``x(t/mu)`` and in the Liénard plane.
+
+In the static HTML a chapter shows the drawing for the default values; run the notebook
+in JupyterLab or Colab to move the sliders.
+
+Examples
+--------
+>>> import matplotlib
+>>> matplotlib.use("Agg")
+>>> fig = draw_relaxation_comparison("x**2 - 1", 10.0)
+>>> [ax.get_xlabel() for ax in fig.axes]
+['$t/\\\\mu$', '$x$']
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import Any
+
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+from matplotlib.figure import Figure
+
+from .asymptotics import envelope_comparison, relaxation_system, relaxation_waveform
+from .cycles import limit_cycle
+from .lindstedt import X
+from .relaxation import AsymptoticRangeWarning, RelaxationResult, relaxation
+
+__all__ = [
+    "draw_envelope_comparison",
+    "draw_relaxation_comparison",
+    "envelope_explorer",
+    "relaxation_explorer",
+]
+
+
+def draw_envelope_comparison(
+    f: Any = "(1 - x**2)*v", eps: float = 0.1, a0: float = 4.0, *, t_end: float | None = None
+) -> Figure:
+    """Simulated ``x(t)`` with the averaged amplitude ``±a(eps*t)``, and their difference.
+
+    The upper panel shows ``x(t)`` from ``(a0, 0)`` and the dashed envelope of the
+    averaging method (textbook Eq. (5.31); Eq. (5.33) for van der Pol); the lower one the
+    difference between the maxima of ``x(t)`` and the envelope. Parameters as for
+    :func:`~oscillators.asymptotics.envelope_comparison`.
+    """
+    c = envelope_comparison(f, eps, a0, t_end)
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.5, 4.6),
+                                      height_ratios=(2.2, 1))
+    top.plot(c.t, c.x, color="k", lw=0.9, label="simulation")
+    top.plot(c.t, c.envelope, "--", color="tab:red", lw=1.4, label="averaging, $\\pm a$")
+    top.plot(c.t, -c.envelope, "--", color="tab:red", lw=1.4)
+    top.set_ylabel("$x$")
+    top.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=2, fontsize=8, frameon=False)
+    top.set_title(f"$\\varepsilon = {eps:g}$, start $({a0:g}, 0)$", fontsize=10, loc="left")
+    bottom.axhline(0.0, color="0.6", lw=0.8)
+    bottom.plot(c.peak_times, c.peaks - c.peak_envelope, ".-", color="C0", ms=3, lw=0.8)
+    bottom.set_xlabel("$t$")
+    bottom.set_ylabel("max $-$ $a$")
+    fig.tight_layout()
+    return fig
+
+
+def envelope_explorer(
+    f: Any = "(1 - x**2)*v", eps: float = 0.1, a0: float = 4.0
+) -> Any:
+    """Sliders for ``eps`` and ``a0``; redraws :func:`draw_envelope_comparison`.
+
+    Returns the widget box; its ``children[-1]`` is the output area.
+    """
+    import ipywidgets as w
+    from IPython.display import display
+
+    s_eps = w.FloatSlider(value=eps, min=0.01, max=1.0, step=0.01, description="ε")
+    s_a0 = w.FloatSlider(value=a0, min=0.1, max=5.0, step=0.05, description="a₀")
+    out = w.Output()
+
+    def redraw(*_: Any) -> None:
+        out.clear_output(wait=True)
+        with out:
+            try:
+                fig = draw_envelope_comparison(f, s_eps.value, s_a0.value)
+            except ValueError as err:
+                print(f"cannot draw: {err}")
+                return
+            display(fig)
+            plt.close(fig)
+
+    for s in (s_eps, s_a0):
+        s.observe(redraw, names="value")
+    redraw()
+    return w.VBox([w.HBox([s_eps, s_a0]), out])
+
+
+def draw_relaxation_comparison(phi: Any = "x**2 - 1", mu: float = 10.0) -> Figure:
+    """Numerical limit cycle against the slow–fast (``mu -> infinity``) cycle.
+
+    Left: ``x`` against the slow time ``t/mu`` over one period, both starting at the
+    largest ``x``. Right: the Liénard plane ``(x, w)`` with ``w = x'/mu + Phi(x)``,
+    ``Phi' = phi``, where the slow motion follows the curve ``w = Phi(x)`` and the jumps
+    are horizontal. The title compares the periods.
+
+    Parameters
+    ----------
+    phi : str, sympy expression or RelaxationResult
+        The damping coefficient (van der Pol: ``"x**2 - 1"``).
+    mu : float
+        ``mu > 0``.
+    """
+    result = phi if isinstance(phi, RelaxationResult) else relaxation(phi)
+    system = relaxation_system(result, mu)
+    cycle = limit_cycle(system, guess=result.landing_values[0], n_points=2000)
+    wave = relaxation_waveform(result, n=400)
+    big_phi = sp.lambdify(X, result.fast_integral, modules="numpy")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", AsymptoticRangeWarning)
+        leading, two = result.period(mu), result.period(mu, terms=2)
+    t, x, v = cycle.orbit.t, cycle.orbit.x, cycle.orbit.v
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8))
+    left.plot(t / mu, x, color="k", lw=1.4, label=f"numerical, $\\mu = {mu:g}$")
+    left.plot(wave.eta, wave.x, "--", color="tab:red", lw=1.4, label="slow–fast limit")
+    left.set_xlabel("$t/\\mu$")
+    left.set_ylabel("$x$")
+    left.legend(loc="upper right", fontsize=8)
+
+    lo, hi = min(x.min(), wave.x.min()), max(x.max(), wave.x.max())
+    grid = np.linspace(lo - 0.15, hi + 0.15, 400)
+    right.plot(grid, big_phi(grid), color="0.75", lw=3, label="$w = \\Phi(x)$")
+    right.plot(x, v / mu + big_phi(x), color="k", lw=1.2, label="numerical")
+    right.plot(wave.x, big_phi(wave.x), "--", color="tab:red", lw=1.4, label="slow–fast limit")
+    for fold, landing in zip(result.fold_values, result.landing_values, strict=True):
+        right.plot([fold, landing], [big_phi(fold)] * 2, "--", color="tab:red", lw=1.4)
+    right.set_xlabel("$x$")
+    right.set_ylabel("$w = \\dot x/\\mu + \\Phi(x)$")
+    right.legend(loc="upper left", fontsize=8)
+    fig.suptitle(
+        f"period: numerical {cycle.period:.4g}, $c\\mu$ = {leading:.4g} "
+        f"({(leading - cycle.period) / cycle.period:+.1%}), with $\\mu^{{-1/3}}$ term "
+        f"{two:.4g} ({(two - cycle.period) / cycle.period:+.1%})",
+        fontsize=10,
+    )
+    fig.tight_layout()
+    return fig
+
+
+def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
+    """A logarithmic slider for ``mu`` (1 to 1000); redraws :func:`draw_relaxation_comparison`.
+
+    Returns the widget box; its ``children[-1]`` is the output area.
+    """
+    import ipywidgets as w
+    from IPython.display import display
+
+    result = phi if isinstance(phi, RelaxationResult) else relaxation(phi)
+    s_mu = w.FloatLogSlider(value=mu, base=10, min=0, max=3, step=0.05, description="μ")
+    out = w.Output()
+
+    def redraw(*_: Any) -> None:
+        out.clear_output(wait=True)
+        with out:
+            try:
+                fig = draw_relaxation_comparison(result, s_mu.value)
+            except ValueError as err:
+                print(f"cannot draw: {err}")
+                return
+            display(fig)
+            plt.close(fig)
+
+    s_mu.observe(redraw, names="value")
+    redraw()
+    return w.VBox([w.HBox([s_mu]), out])
