@@ -5,7 +5,7 @@ installing packages is not part of any timing):
 
 1. a clean build with every notebook executed (``make book``),
 2. a rebuild with nothing changed,
-3. a rebuild after one notebook was touched,
+3. a rebuild after one notebook's code changed (a comment added to a cell: re-executed),
 4. ``make test``,
 5. the five slowest notebooks (from the clean build's log),
 
@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import json
 import os
 import pathlib
 import re
@@ -31,7 +32,7 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GOALS = {"clean build": 90.0, "rebuild, nothing changed": 15.0,
-         "rebuild, one notebook touched": 25.0, "make test": 180.0}
+         "rebuild, one notebook changed": 25.0, "make test": 180.0}
 PER_NOTEBOOK = 10.0
 TOUCHED = "book/sections/5-1-conservative-oscillator.ipynb"
 
@@ -52,9 +53,25 @@ def make(target: str, cwd: pathlib.Path) -> tuple[float, str]:
     return run(["make", "-o", ".venv/.installed", target], cwd)
 
 
-def slowest(log: str, n: int = 5) -> list[tuple[str, float]]:
-    found = re.findall(r"([^\s/]+\.ipynb): Executed notebook in ([\d.]+) seconds", log)
-    return sorted(((name, float(t)) for name, t in found), key=lambda p: -p[1])[:n]
+def slowest(cache: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
+    """The slowest notebooks, from the execution times the jupyter-cache recorded."""
+    from jupyter_cache import get_cache
+
+    times = []
+    for record in get_cache(str(cache)).list_cache_records():
+        seconds = (record.data or {}).get("execution_seconds")
+        if seconds is not None:
+            times.append((pathlib.Path(record.uri).name, float(seconds)))
+    return sorted(times, key=lambda p: -p[1])[:n]
+
+
+def edit_code(path: pathlib.Path) -> None:
+    """Add a comment to the first code cell: the notebook must be executed again."""
+    nb = json.loads(path.read_text())
+    cell = next(c for c in nb["cells"] if c["cell_type"] == "code")
+    src = cell["source"]
+    cell["source"] = ("".join(src) if isinstance(src, list) else src) + "\n# edited by bench"
+    path.write_text(json.dumps(nb, indent=1) + "\n")
 
 
 def package_benchmarks() -> list[str]:
@@ -79,18 +96,18 @@ def main() -> int:
         clone = pathlib.Path(tmp) / "repo"
         subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
         os.symlink(ROOT / ".venv", clone / ".venv")
-        t, log = make("book", clone)
+        t, _ = make("book", clone)
         rows.append(("clean build", t, GOALS["clean build"]))
+        notebooks = slowest(clone / "_build" / ".jupyter_cache")
         t, _ = make("book", clone)
         rows.append(("rebuild, nothing changed", t, GOALS["rebuild, nothing changed"]))
-        (clone / TOUCHED).touch()
+        edit_code(clone / TOUCHED)
         t, _ = make("book", clone)
-        rows.append(("rebuild, one notebook touched", t, GOALS["rebuild, one notebook touched"]))
+        rows.append(("rebuild, one notebook changed", t, GOALS["rebuild, one notebook changed"]))
         if not args.skip_test:
             t, _ = make("test", clone)
             rows.append(("make test", t, GOALS["make test"]))
         shutil.rmtree(clone / "_build", ignore_errors=True)
-    notebooks = slowest(log)
     extra = package_benchmarks()
 
     width = max(len(r[0]) for r in rows)
