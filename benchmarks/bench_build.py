@@ -76,7 +76,8 @@ def edit_code(path: pathlib.Path) -> None:
 
 def package_benchmarks() -> list[str]:
     lines = []
-    patterns = {"bench_ensemble.py": r"speed ratio.*", "bench_limit_cycle.py": r".*ratio.*x.*",
+    patterns = {"bench_ensemble.py": r"speed ratio.*",
+                "bench_limit_cycle.py": r"at 1e-9 relative accuracy.*",
                 "bench_lindstedt.py": r"order  8:.*|highest order.*"}
     for script, pattern in patterns.items():
         _, out = run([sys.executable, str(ROOT / "benchmarks" / script)], ROOT)

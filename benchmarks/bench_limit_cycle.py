@@ -81,6 +81,15 @@ def timed_limit_cycle(repeats: int = 5, **kw: float) -> tuple[float, float]:
     return period, best
 
 
+def best_of(repeats: int, fn, *args: float) -> tuple[float, float]:
+    """``(period, seconds)``: the fastest of ``repeats`` runs of ``fn(*args)``."""
+    best, period = math.inf, math.nan
+    for _ in range(repeats):
+        period, seconds = fn(*args)
+        best = min(best, seconds)
+    return period, best
+
+
 def main() -> None:
     t0 = time.perf_counter()
     ref = osc.limit_cycle(osc.van_der_pol(MU), rtol=1e-13).period
@@ -88,26 +97,30 @@ def main() -> None:
     print(f"van der Pol mu = {MU:g}: reference period {ref:.12f}")
     print(f"  independent Radau/Liénard reference  {ref2:.12f}  (relative difference "
           f"{abs(ref2 - ref) / ref:.1e})")
-    results = []
-    for rtol in (1e-9, 1e-10):
-        period, seconds = timed_limit_cycle(rtol=rtol)
-        results.append((rtol, period, seconds))
     lc = osc.limit_cycle(osc.van_der_pol(MU), rtol=1e-9)
     print(f"limit_cycle ({lc.method} in {lc.coordinates} coordinates, half-turn map, "
           f"{lc.iterations} evaluations of half a period; best of 5):")
-    for rtol, period, seconds in results:
+    ours = []
+    for rtol in (1e-8, 3e-9, 1e-9, 1e-10):
+        period, seconds = timed_limit_cycle(rtol=rtol)
+        err = abs(period - ref) / ref
+        ours.append((rtol, seconds, err))
         print(f"  rtol {rtol:.0e}: {seconds * 1e3:8.1f} ms   period {period:.12f}   relative "
-              f"error {abs(period - ref) / ref:.1e}")
-    fast = results[0][2]
-    print(f"plain Radau, (x, x'), finite-difference Jacobian, 2.1 periods from (2, 0); "
-          f"speed-up of limit_cycle(rtol=1e-9) ({fast * 1e3:.0f} ms):")
-    for rtol in (1e-6, 1e-7, 1e-8, 1e-10):
-        p, s = plain_radau(rtol, rtol * 1e-2)
+              f"error {err:.1e}{'' if err <= 1e-9 else '  (misses 1e-9)'}")
+    print("plain Radau, (x, x'), finite-difference Jacobian, 2.1 periods from (2, 0); best of 3:")
+    theirs = []
+    for rtol in (1e-6, 3e-7, 1e-7, 1e-8, 1e-10):  # the same half-decade steps as above
+        p, s = best_of(3, plain_radau, rtol, rtol * 1e-2)
         err = abs(p - ref) / ref
-        note = "" if err <= 1e-9 else "  (misses 1e-9)"
+        theirs.append((rtol, s, err))
         print(f"  rtol {rtol:.0e}: {s * 1e3:8.1f} ms   period {p:.12f}   relative error "
-              f"{err:.1e}   ratio {s / fast:5.1f}x{note}")
-    print(f"(goal: >= 10x at 1e-9 relative accuracy; total {time.perf_counter() - t0:.0f} s)")
+              f"{err:.1e}{'' if err <= 1e-9 else '  (misses 1e-9)'}")
+    # equal accuracy: the fastest setting of each method that reaches 1e-9
+    r1, s1, e1 = min((r for r in ours if r[2] <= 1e-9), key=lambda r: r[1])
+    r2, s2, e2 = min((r for r in theirs if r[2] <= 1e-9), key=lambda r: r[1])
+    print(f"at 1e-9 relative accuracy: limit_cycle {s1 * 1e3:.0f} ms (rtol {r1:.0e}, error "
+          f"{e1:.1e}) vs plain Radau {s2 * 1e3:.0f} ms (rtol {r2:.0e}, error {e2:.1e}): ratio "
+          f"{s2 / s1:.1f}x (goal >= 10x; total {time.perf_counter() - t0:.0f} s)")
 
 
 if __name__ == "__main__":
