@@ -7,7 +7,8 @@ installing packages is not part of any timing):
 2. a rebuild with nothing changed,
 3. a rebuild after one notebook's code changed (a comment added to a cell: re-executed),
 4. ``make test``,
-5. the five slowest notebooks (from the clean build's log),
+5. the five slowest notebooks, each executed by itself, next to their times in the clean
+   build (from the jupyter-cache records; two notebooks run at a time there),
 
 then runs the package benchmarks (stacked ensemble vs loop, stiff limit cycle vs plain Radau,
 Lindstedt order 8) and prints their ratio lines. ``--record`` writes the table, with the
@@ -65,6 +66,20 @@ def slowest(cache: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
     return sorted(times, key=lambda p: -p[1])[:n]
 
 
+def alone(root: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
+    """Each notebook executed by itself (kernel start included), the slowest first."""
+    sys.path.insert(0, str(ROOT))
+    from oscillators.execute import toc_notebooks
+    from oscillators.notebook_format import execute
+
+    times = []
+    for path in toc_notebooks(root):
+        start = time.perf_counter()
+        execute(path)
+        times.append((path.name, time.perf_counter() - start))
+    return sorted(times, key=lambda p: -p[1])[:n]
+
+
 def edit_code(path: pathlib.Path) -> None:
     """Add a comment to the first code cell: the notebook must be executed again."""
     nb = json.loads(path.read_text())
@@ -99,7 +114,7 @@ def main() -> int:
         os.symlink(ROOT / ".venv", clone / ".venv")
         t, _ = make("book", clone)
         rows.append(("clean build", t, GOALS["clean build"]))
-        notebooks = slowest(clone / "_build" / ".jupyter_cache")
+        notebooks = slowest(clone / "_build" / ".jupyter_cache", n=100)
         t, _ = make("book", clone)
         rows.append(("rebuild, nothing changed", t, GOALS["rebuild, nothing changed"]))
         edit_code(clone / TOUCHED)
@@ -108,6 +123,7 @@ def main() -> int:
         if not args.skip_test:
             t, _ = make("test", clone)
             rows.append(("make test", t, GOALS["make test"]))
+        by_itself = alone(clone)
         shutil.rmtree(clone / "_build", ignore_errors=True)
     extra = package_benchmarks()
 
@@ -118,10 +134,16 @@ def main() -> int:
         met = "yes" if goal is None or t <= goal else "NO"
         lines.append(f"| {name:<{width}} | {t:7.1f} | {goal:4.0f} | {met} |")
     lines.append("")
-    lines.append(f"Five slowest notebooks in the clean build (goal: each <= {PER_NOTEBOOK:g} s):")
+    lines.append(f"Five slowest notebooks (goal: each <= {PER_NOTEBOOK:g} s to execute), executed "
+                 "by itself, and in the clean build, where two run at a time on the two cores:")
     lines.append("")
-    for name, t in notebooks:
-        lines.append(f"- {name}: {t:.1f} s{'' if t <= PER_NOTEBOOK else '  (over budget)'}")
+    lines.append("| notebook | alone (s) | in the build, two at a time (s) |")
+    lines.append("| --- | ---: | ---: |")
+    in_build = dict(notebooks)
+    for name, t in by_itself:
+        over = "" if t <= PER_NOTEBOOK else " (over budget)"
+        shared = in_build.get(name)
+        lines.append(f"| {name} | {t:.1f}{over} | {'' if shared is None else f'{shared:.1f}'} |")
     lines.append("")
     lines.append("Package benchmarks (ratios measured side by side in one run):")
     lines.append("")
