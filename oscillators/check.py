@@ -58,6 +58,8 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from . import _validate
+
 __all__ = [
     "CHECKERS",
     "QUESTIONS",
@@ -803,20 +805,13 @@ def _compare_values(got: np.ndarray, ref: np.ndarray, rtol: float, hint: str,
 # Parameter validation
 # =======================================================================================
 def _finite_param(name: str, value: Any) -> float:
-    try:
-        out = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite real number, got {value!r}") from None
-    if isinstance(value, bool) or not math.isfinite(out):
+    if isinstance(value, bool):  # True is not a parameter value
         raise ValueError(f"{name} must be a finite real number, got {value!r}")
-    return out
+    return _validate.finite(name, value)
 
 
 def _positive_param(name: str, value: Any) -> float:
-    out = _finite_param(name, value)
-    if out <= 0:
-        raise ValueError(f"{name} must be > 0, got {value!r}")
-    return out
+    return _validate.positive(name, _finite_param(name, value))
 
 
 def _rtol(rtol: Any) -> float:
