@@ -20,12 +20,17 @@ Everything numerical is chosen automatically:
 * odd-symmetric systems (``accel(-x, -v) = -accel(x, v)``, e.g. van der Pol, Rayleigh)
   use the half-turn map from the right to the left turning point, half the work;
 * stiff systems (``system.stiffness >= 10``) use LSODA, which switches by itself between
-  Adams and implicit BDF steps, with the analytic Jacobian (measured here about ten times
-  faster than scipy's Radau at equal accuracy); when ``accel`` has the Liénard form
+  Adams and implicit BDF steps, with the analytic Jacobian; when ``accel`` has the Liénard form
   ``-f(x) v - g(x)`` with a polynomial ``f`` (van der Pol, textbook Exercise 5.12) the
   orbit is integrated in Liénard coordinates ``(x, w = v + F(x))``, ``F' = f``, where the
   fast jumps are horizontal (see ``benchmarks/bench_limit_cycle.py``);
 * other systems use the explicit DOP853 method in the phase plane ``(x, v)``.
+
+Each arc is integrated by a lean step loop over scipy's solvers that stops at the section
+(:mod:`oscillators._crossing`: the same steps as ``solve_ivp`` with a terminal event, at
+about half the overhead). For van der Pol at ``mu = 1000`` the period to ``1e-9`` takes
+about 20 ms, some 25 times less than a plain Radau run in ``(x, x')`` (measured side by
+side in ``benchmarks/bench_limit_cycle.py``).
 
 Failure is never silent: when the iteration finds no isolated periodic orbit (the orbit
 spirals into an equilibrium, escapes, never returns, or belongs to a family of closed
@@ -50,9 +55,9 @@ from typing import Any
 
 import numpy as np
 from numpy.polynomial import Polynomial
-from scipy.integrate import solve_ivp
 
 from . import _validate as val
+from ._crossing import IntegrationStopped, integrate_to_crossing
 from .systems import System, Trajectory
 
 __all__ = [
@@ -334,7 +339,7 @@ class _Coords:
 
     def scalar_v(self) -> Callable[[Array], float]:
         """A fast ``v(z)`` for one state (used by the event functions)."""
-        return lambda z: z[1]
+        return lambda z: z.item(1)
 
 
 class _LienardCoords(_Coords):
@@ -360,12 +365,14 @@ class _LienardCoords(_Coords):
                 h = 1e-7 * (1.0 + abs(x))
                 return -(float(acc(x + h, 0.0)) - float(acc(x - h, 0.0))) / (2 * h)
 
+        # states arrive as numpy arrays: z.tolist() gives Python floats, whose arithmetic
+        # is several times faster than numpy scalars' (this is the inner loop)
         def rhs(t: float, z: Array) -> list[float]:
-            x = z[0]
-            return [z[1] - fF(x), -fg(x), -ff(x)]
+            x, w, _ = z.tolist()
+            return [w - fF(x), -fg(x), -ff(x)]
 
         def jac(t: float, z: Array) -> list[list[float]]:
-            x = z[0]
+            x = z.item(0)
             return [[-ff(x), 1.0, 0.0], [-fdg(x), 0.0, 0.0], [-fdf(x), 0.0, 0.0]]
 
         self.rhs, self.jac, self.fF, self.ff, self.fg = rhs, jac, fF, ff, fg
@@ -381,7 +388,12 @@ class _LienardCoords(_Coords):
 
     def scalar_v(self) -> Callable[[Array], float]:
         fF = self.fF
-        return lambda z: z[1] - fF(z[0])
+
+        def v(z: Array) -> float:
+            x, w, _ = z.tolist()
+            return w - fF(x)
+
+        return v
 
     def resolves(self, x: float, rtol: float) -> bool:
         """Whether ``v = w - F(x)`` keeps its accuracy near ``x``.
@@ -455,16 +467,12 @@ class _Flow:
 
         vz, c, big = cs.scalar_v(), self.center, self.escape
 
-        def esc(t: float, z: Array) -> float:
-            return big - abs(z[0] - c) - abs(vz(z))
+        def esc(z: Array) -> bool:
+            return abs(z.item(0) - c) + abs(vz(z)) > big
 
-        esc.terminal = True  # type: ignore[attr-defined]
         # LSODA's global error is looser than its tolerance: run it ten times tighter
         k = 0.1 if self.method == "LSODA" else 1.0
-        options: dict[str, Any] = {"rtol": max(k * self.rtol, 3e-14), "atol": k * self.atol,
-                                   "dense_output": dense}
-        if self.method in ("Radau", "BDF", "LSODA"):
-            options["jac"] = cs.jac
+        rtol, atol = max(k * self.rtol, 3e-14), k * self.atol
         pieces, t0, nfev = [], 0.0, 0
         # Each stage starts on the section and leaves it against the crossing direction d;
         # for a short guard time the event is held on that side, so that rounding in the
@@ -485,28 +493,25 @@ class _Flow:
 
                 def sec(t: float, z: Array, d: float = d, start: float = t0,
                         side: float = side) -> float:
-                    val = z[0] - c
+                    val = z.item(0) - c
                     if t - start < guard:
                         return min(val, side) if d > 0 else max(val, side)
                     return val
 
-            sec.terminal, sec.direction = True, d  # type: ignore[attr-defined]
-            sol = solve_ivp(cs.rhs, (t0, t0 + t_max), z0, method=self.method,
-                            events=[sec, esc], **options)
-            nfev += sol.nfev
-            if sol.status == -1:
-                raise _NoReturn(f"the integrator failed: {sol.message}")
-            if sol.t_events[1].size:
-                raise _NoReturn(
-                    f"the orbit from a = {a:.6g} escaped (|x| + |v| > {self.escape:.3g})"
-                )
-            if not sol.t_events[0].size:
-                raise _NoReturn(
-                    f"the orbit from a = {a:.6g} did not return to the section within "
-                    f"t = {t_max:.4g} (it may tend to an equilibrium)"
-                )
-            pieces.append(sol)
-            t0, z0 = float(sol.t_events[0][0]), sol.y_events[0][0]
+            try:
+                piece = integrate_to_crossing(
+                    self.method, cs.rhs, t0, z0, t0 + t_max, section=sec, direction=d,
+                    rtol=rtol, atol=atol, jac=cs.jac, escaped=esc, dense=dense)
+            except IntegrationStopped as exc:
+                raise _NoReturn({
+                    "failed": str(exc),
+                    "escaped": f"the orbit from a = {a:.6g} escaped (|x| + |v| > {big:.3g})",
+                    "time": f"the orbit from a = {a:.6g} did not return to the section within "
+                            f"t = {t_max:.4g} (it may tend to an equilibrium)",
+                }[exc.reason]) from None
+            nfev += piece.nfev
+            pieces.append(piece)
+            t0, z0 = piece.t_cross, piece.y_cross
         x1, v1 = float(z0[0]), float(cs.v_of(z0))
         if self.section == "v=0":
             v1 = 0.0
@@ -787,7 +792,8 @@ def _build_cycle(
                       np.concatenate([vs, -vs]))
     grid = np.linspace(0.0, period, n_points)
     t = np.concatenate([ts, grid])
-    x_all, v_all = np.concatenate([xs, sol(grid)[0]]), np.concatenate([vs, sol(grid)[1]])
+    on_grid = sol(grid)  # one call: each evaluation walks the dense output's segments
+    x_all, v_all = np.concatenate([xs, on_grid[0]]), np.concatenate([vs, on_grid[1]])
     t, keep = np.unique(t, return_index=True)
     xv = np.vstack([x_all[keep], v_all[keep]])
     inside = (t >= 0) & (t <= period)
