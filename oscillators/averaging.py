@@ -39,7 +39,8 @@ from scipy.integrate import quad_vec, solve_ivp
 from scipy.optimize import brentq
 
 from . import _validate
-from .lindstedt import TAU, A, V, X, to_expression
+from .formula import to_expression
+from .lindstedt import TAU, A, V, X
 from .systems import System
 
 __all__ = ["AveragingResult", "CycleAmplitude", "CycleList", "averaging"]
@@ -47,25 +48,6 @@ __all__ = ["AveragingResult", "CycleAmplitude", "CycleList", "averaging"]
 A0 = sp.Symbol("a_0", positive=True)
 ETA = sp.Symbol("eta", nonnegative=True)
 DEFAULT_A_MAX = 12.0
-
-_FUNCTIONS: dict[str, Any] = {
-    "sin": sp.sin,
-    "cos": sp.cos,
-    "tan": sp.tan,
-    "exp": sp.exp,
-    "log": sp.log,
-    "ln": sp.log,
-    "sqrt": sp.sqrt,
-    "abs": sp.Abs,
-    "Abs": sp.Abs,
-    "sign": sp.sign,
-    "sinh": sp.sinh,
-    "cosh": sp.cosh,
-    "tanh": sp.tanh,
-    "atan": sp.atan,
-    "arctan": sp.atan,
-}
-_CONSTANTS = {"pi": sp.pi, "E": sp.E}
 
 Array = np.ndarray
 
@@ -619,7 +601,7 @@ def averaging(f: Any, *, a: Any = None) -> AveragingResult:
         a_num, w_num = _quadrature_means(_vectorised(source))
         return AveragingResult(None, a_num, w_num, False, symbol, None, a_num, w_num, None, None)
 
-    expr = to_expression(source, {"x": X, "v": V}, "f", functions={**_FUNCTIONS, **_CONSTANTS})
+    expr = to_expression(source, {"x": X, "v": V}, "f", functions=True)
     on_circle = expr.xreplace({X: A * sp.cos(TAU), V: -A * sp.sin(TAU)})
     mean_sin = _closed_mean(on_circle * sp.sin(TAU))
     mean_cos = _closed_mean(on_circle * sp.cos(TAU)) if mean_sin is not None else None

@@ -44,12 +44,12 @@ True
 
 from __future__ import annotations
 
-import ast
 import functools
 import inspect
 import math
 import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any
@@ -59,6 +59,7 @@ import numpy as np
 import sympy as sp
 
 from . import _validate
+from .formula import FormulaError, Grammar, exact_number, finite, parse, to_expression
 
 __all__ = [
     "CHECKERS",
@@ -196,30 +197,7 @@ def _tol_text(rtol: float) -> str:
 # =======================================================================================
 # Reading answers: a whitelist of syntax, SymPy built node by node
 # =======================================================================================
-_MAX_CHARS = 500
-_MAX_NODES = 250
-_MAX_DEPTH = 40
-_MAX_EXPONENT = 64
-_MAX_DIGITS = 2000  # largest exact number (decimal digits) a power may produce
-_TRANSLATE = str.maketrans({"−": "-", "×": "*", "·": "*", "⋅": "*", "÷": "/", "^": "**"})
-_SUPERSCRIPTS = {"²": "**2", "³": "**3", "⁴": "**4"}
-
-
-def _bessel(order: int) -> Callable[[sp.Expr], sp.Expr]:
-    return lambda z: sp.besselj(order, z)
-
-
-_FUNCTIONS: dict[str, tuple[Callable[..., sp.Expr], int]] = {
-    "sin": (sp.sin, 1), "cos": (sp.cos, 1), "tan": (sp.tan, 1),
-    "exp": (sp.exp, 1), "log": (sp.log, 1), "ln": (sp.log, 1),
-    "sqrt": (sp.sqrt, 1), "cbrt": (sp.cbrt, 1), "abs": (sp.Abs, 1), "Abs": (sp.Abs, 1),
-    "asin": (sp.asin, 1), "arcsin": (sp.asin, 1), "acos": (sp.acos, 1),
-    "arccos": (sp.acos, 1), "atan": (sp.atan, 1), "arctan": (sp.atan, 1),
-    "sinh": (sp.sinh, 1), "cosh": (sp.cosh, 1), "tanh": (sp.tanh, 1),
-    "besselj": (sp.besselj, 2), "jv": (sp.besselj, 2),
-    "J0": (_bessel(0), 1), "J1": (_bessel(1), 1), "j0": (_bessel(0), 1), "j1": (_bessel(1), 1),
-}
-_CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi, "π": sp.pi, "E": sp.E}
+_MAX_EXPONENT = 64  # largest Bessel order evaluated (the formula grammar's exponent limit)
 
 EPS = sp.Symbol("epsilon", real=True)
 A = sp.Symbol("a", positive=True)
@@ -239,120 +217,29 @@ def _names(*symbols: sp.Symbol) -> dict[str, sp.Symbol]:
     return {alias: s for s in symbols for alias in _ALIASES[s]}
 
 
+@contextmanager
+def _reading() -> Iterator[None]:
+    """Report the grammar's refusals as unreadable answers."""
+    try:
+        yield
+    except FormulaError as exc:
+        raise _Unreadable(str(exc)) from None
+
+
 def _exact_constant(value: int | float) -> sp.Expr:
-    if isinstance(value, bool):
-        raise _Unreadable("True/False is not a number")
-    if isinstance(value, int):
-        if abs(value) >= 10**30:
-            raise _Unreadable("a number literal is too large")
-        return sp.Integer(value)
-    if not math.isfinite(value):
-        raise _Unreadable("the number is not finite")
-    return sp.Rational(repr(value))  # the decimal as typed: 0.375 -> 3/8
-
-
-def _digits(x: sp.Rational) -> int:
-    p, q = abs(int(x.p)), int(x.q)
-    return max(len(str(p)), len(str(q)))
-
-
-class _Builder:
-    """Turn a whitelisted Python syntax tree into a SymPy expression, node by node."""
-
-    def __init__(self, names: Mapping[str, sp.Expr]):
-        self.names = names
-        self.count = 0
-
-    def build(self, node: ast.AST, depth: int = 0) -> sp.Expr:
-        self.count += 1
-        if self.count > _MAX_NODES or depth > _MAX_DEPTH:
-            raise _Unreadable("the expression is too long or too deeply nested")
-        if isinstance(node, ast.Constant):
-            if type(node.value) not in (int, float):
-                raise _Unreadable(f"{type(node.value).__name__} literals are not allowed")
-            return _exact_constant(node.value)
-        if isinstance(node, ast.Name):
-            if node.id in self.names:
-                return self.names[node.id]
-            if node.id in _CONSTANTS:
-                return _CONSTANTS[node.id]
-            allowed = ", ".join(sorted(set(self.names) | {"pi"}))
-            raise _Unreadable(f"unknown name {node.id!r} (allowed names: {allowed})")
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.UAdd, ast.USub)):
-            inner = self.build(node.operand, depth + 1)
-            return -inner if isinstance(node.op, ast.USub) else inner
-        if isinstance(node, ast.BinOp) and isinstance(
-            node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
-        ):
-            left = self.build(node.left, depth + 1)
-            right = self.build(node.right, depth + 1)
-            if isinstance(node.op, ast.Add):
-                return left + right
-            if isinstance(node.op, ast.Sub):
-                return left - right
-            if isinstance(node.op, ast.Mult):
-                return left * right
-            if isinstance(node.op, ast.Div):
-                return left / right
-            return self._power(left, right)
-        if isinstance(node, ast.Call):
-            name = node.func.id if isinstance(node.func, ast.Name) else None
-            if name not in _FUNCTIONS:
-                what = f"{name}()" if name else "this"
-                raise _Unreadable(f"calling {what} is not allowed (allowed functions: "
-                                  + ", ".join(sorted(_FUNCTIONS)) + ")")
-            func, nargs = _FUNCTIONS[node.func.id]
-            if node.keywords or len(node.args) != nargs:
-                raise _Unreadable(f"{node.func.id}() takes {nargs} argument(s)")
-            args = [self.build(arg, depth + 1) for arg in node.args]
-            if func is sp.besselj and not (args[0].is_Integer and abs(args[0]) <= _MAX_EXPONENT):
-                raise _Unreadable("the order of besselj must be a small integer")
-            return func(*args)
-        raise _Unreadable(f"{type(node).__name__} is not allowed in an answer")
-
-    @staticmethod
-    def _power(base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
-        if not exponent.is_Number or abs(exponent) > _MAX_EXPONENT:
-            raise _Unreadable(f"exponents must be numbers of size at most {_MAX_EXPONENT}")
-        if base.is_Rational and exponent.is_Number:
-            size = float(abs(exponent)) * _digits(base)
-            if size > _MAX_DIGITS:
-                raise _Unreadable("the number is too large")
-        result = base**exponent
-        for p in result.atoms(sp.Pow):
-            if p.exp.is_Number and abs(p.exp) > _MAX_EXPONENT:
-                raise _Unreadable(f"exponents must be numbers of size at most {_MAX_EXPONENT}")
-        return result
+    with _reading():
+        return exact_number(value)
 
 
 def _parse_text(text: str, names: Mapping[str, sp.Expr], *, sequence: bool) -> Any:
-    if len(text) > _MAX_CHARS:
-        raise _Unreadable(f"the text is longer than {_MAX_CHARS} characters")
-    source = text.translate(_TRANSLATE)
-    for sup, rep in _SUPERSCRIPTS.items():
-        source = source.replace(sup, rep)
-    source = source.strip()
-    if not source:
-        raise _Unreadable("the text is empty")
-    try:
-        tree = ast.parse(source, mode="eval")
-    except (SyntaxError, ValueError, RecursionError, MemoryError):
-        raise _Unreadable(
-            "this is not a formula (write products with * and powers with **)"
-        ) from None
-    body = tree.body
-    builder = _Builder(names)
-    if isinstance(body, (ast.Tuple, ast.List)):
-        if not sequence:
-            raise _Unreadable("give a single value, not a list")
-        return [_finite(builder.build(elt, 1)) for elt in body.elts]
-    return _finite(builder.build(body))
+    """Read typed text through the shared whitelist grammar (:mod:`oscillators.formula`)."""
+    with _reading():
+        return parse(text, Grammar(names=names), sequence=sequence)
 
 
 def _finite(expr: sp.Expr) -> sp.Expr:
-    if not isinstance(expr, sp.Expr) or expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
-        raise _Unreadable("the expression is not finite (division by zero?)")
-    return expr
+    with _reading():
+        return finite(expr)
 
 
 def read_formula(text: str, variables: Sequence[str] = ()) -> sp.Expr:
@@ -1944,7 +1831,7 @@ def exercise_5_12_period_coefficient(answer: Any, phi: str = _PHI_DEFAULT, *,
 @functools.lru_cache(maxsize=16)
 def _numerical_period(phi: str, mu: float) -> float:
     from .cycles import limit_cycle
-    from .lindstedt import X, to_expression
+    from .lindstedt import X
     from .models import lienard_system
 
     damping = mu * to_expression(phi, {"x": X}, "phi")

@@ -12,9 +12,9 @@ stable one, when
 :func:`lienard_check` decides each hypothesis with SymPy (``solveset`` over the reals,
 ``limit``, ``continuous_domain``) and, where SymPy cannot decide, falls back to dense
 sampling and says so in the reason. Symbols other than ``x`` are parameters, assumed
-positive (or substituted with ``params``). Text input is parsed by a small whitelist
-parser built on :mod:`ast` (numbers, ``x``, parameter names, ``+ - * / ** ^``, and a few
-named functions): it is never evaluated, nor handed to ``sympify``.
+positive (or substituted with ``params``). Text input is read by the shared whitelist
+grammar of :mod:`oscillators.formula` (numbers, ``x``, parameter names, ``+ - * / ** ^``,
+and named functions): it is never evaluated, nor handed to ``sympify``.
 
 Examples
 --------
@@ -25,10 +25,10 @@ Examples
 
 from __future__ import annotations
 
-import ast
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -37,28 +37,26 @@ from scipy.integrate import quad
 from scipy.optimize import brentq
 from sympy.calculus.util import continuous_domain
 
+from .formula import Grammar, parse
+
 __all__ = ["Hypothesis", "LienardCheck", "lienard_check", "parse_expression"]
 
 X = sp.Symbol("x", real=True)
 
-_FUNCTIONS: dict[str, Callable[..., sp.Expr]] = {
-    "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "exp": sp.exp, "log": sp.log, "ln": sp.log,
-    "sqrt": sp.sqrt, "abs": sp.Abs, "Abs": sp.Abs, "sinh": sp.sinh, "cosh": sp.cosh,
-    "tanh": sp.tanh, "atan": sp.atan, "arctan": sp.atan, "sign": sp.sign,
-}
-_CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi, "E": sp.E}
-_MAX_LENGTH, _MAX_NODES, _MAX_EXPONENT = 400, 200, 64
+#: parameters in typed expressions (``mu``, ``eps``, ...) are positive symbols
+_GRAMMAR_NEW_NAME = partial(sp.Symbol, positive=True)
 
 
-# -- the whitelist parser ------------------------------------------------------------------
+# -- typed expressions -----------------------------------------------------------------------
 def parse_expression(text: str, variable: str = "x") -> sp.Expr:
     """Parse a formula typed by a user into a SymPy expression, without evaluating code.
 
-    Allowed: decimal numbers (kept exact: ``0.1`` is ``1/10``), the variable, parameter
-    names (letters, digits, ``_``; they become positive symbols), ``pi``, ``E``, the
-    operators ``+ - * / ** ^`` and parentheses, and calls of ``sin cos tan exp log ln
-    sqrt abs sinh cosh tanh atan sign``. Everything else (attributes, indexing, strings,
-    keywords, other functions, implicit products like ``2x``) is rejected.
+    The text is read by the shared whitelist grammar (:mod:`oscillators.formula`):
+    decimal numbers (kept exact: ``0.1`` is ``1/10``), the variable, parameter names
+    (letters, digits, ``_``; they become positive symbols), ``pi``, ``E``, the operators
+    ``+ - * / ** ^`` and parentheses, and calls of the grammar's functions (``sin``,
+    ``exp``, ``sqrt``, ``abs``, ``sign``, ...). Everything else (attributes, indexing,
+    strings, keywords, other functions, implicit products like ``2x``) is rejected.
 
     Examples
     --------
@@ -67,66 +65,13 @@ def parse_expression(text: str, variable: str = "x") -> sp.Expr:
     >>> parse_expression("__import__('os')")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: function '__import__' is not allowed (allowed: Abs, abs, arctan, ...)
+    oscillators.formula.FormulaError: calling __import__() is not allowed (allowed functions: ...)
     """
     if not isinstance(text, str):
         raise ValueError(f"expression must be a string, got {type(text).__name__}")
-    if len(text) > _MAX_LENGTH:
-        raise ValueError(f"expression is too long ({len(text)} > {_MAX_LENGTH} characters)")
-    source = text.replace("^", "**")
-    try:
-        tree = ast.parse(source, mode="eval")
-    except SyntaxError:
-        raise ValueError(f"cannot parse {text!r} (write products with *, e.g. 2*x)") from None
-    if sum(1 for _ in ast.walk(tree)) > _MAX_NODES:
-        raise ValueError(f"expression {text!r} is too complicated")
-    var = sp.Symbol(variable, real=True)
-
-    def conv(node: ast.AST) -> sp.Expr:
-        if isinstance(node, ast.Expression):
-            return conv(node.body)
-        if isinstance(node, ast.Constant) and type(node.value) in (int, float):
-            segment = ast.get_source_segment(source, node) or repr(node.value)
-            return sp.Rational(segment) if type(node.value) is float else sp.Integer(node.value)
-        if isinstance(node, ast.Name):
-            if node.id == variable:
-                return var
-            if node.id in _CONSTANTS:
-                return _CONSTANTS[node.id]
-            if node.id.startswith("_") or node.id in _FUNCTIONS:
-                raise ValueError(f"name {node.id!r} is not allowed here")
-            return sp.Symbol(node.id, positive=True)
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.UAdd, ast.USub)):
-            inner = conv(node.operand)
-            return -inner if isinstance(node.op, ast.USub) else inner
-        if isinstance(node, ast.BinOp):
-            a, b = conv(node.left), conv(node.right)
-            if isinstance(node.op, ast.Add):
-                return a + b
-            if isinstance(node.op, ast.Sub):
-                return a - b
-            if isinstance(node.op, ast.Mult):
-                return a * b
-            if isinstance(node.op, ast.Div):
-                return a / b
-            if isinstance(node.op, ast.Pow):
-                if b.is_number and (not b.is_real or abs(float(b)) > _MAX_EXPONENT):
-                    raise ValueError(f"exponent {b} is not allowed (|exponent| <= {_MAX_EXPONENT})")
-                if a.is_number and b.is_number and abs(complex(a.evalf(5))) > 1e100:
-                    raise ValueError("numbers above 1e100 cannot be raised to a power here")
-                return a**b
-        if isinstance(node, ast.Call):
-            name = node.func.id if isinstance(node.func, ast.Name) else None
-            if name not in _FUNCTIONS:
-                shown = name if name is not None else ast.dump(node.func)[:40]
-                raise ValueError(f"function {shown!r} is not allowed (allowed: "
-                                 f"{', '.join(sorted(_FUNCTIONS))})")
-            if node.keywords or len(node.args) != 1:
-                raise ValueError(f"{name}() takes exactly one argument")
-            return _FUNCTIONS[name](conv(node.args[0]))
-        raise ValueError(f"{type(node).__name__} is not allowed in an expression")
-
-    return conv(tree)
+    grammar = Grammar(names={variable: sp.Symbol(variable, real=True)},
+                      new_name=_GRAMMAR_NEW_NAME)
+    return parse(text, grammar)
 
 
 def _to_expr(obj: Any, name: str, params: Mapping[str, float]) -> sp.Expr:

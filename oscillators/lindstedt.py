@@ -12,25 +12,22 @@ cos(m-n))/2``. At each order the coefficient of ``cos(tau)`` (the resonant, secu
 fixes ``omega_k``, and ``x_k(0) = 0`` fixes the free multiple of ``cos(tau)``. SymPy
 expressions are assembled only at the end, from the exact coefficients.
 
-This module also holds the safe parser for user-typed formulas that the sibling modules
-(:mod:`oscillators.averaging`, :mod:`oscillators.relaxation`, :mod:`oscillators.variational`)
-share.
+A ``g`` typed as text is read by the shared whitelist grammar (:mod:`oscillators.formula`).
 """
 
 from __future__ import annotations
 
-import ast
 import functools
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, NamedTuple
 
 import numpy as np
 import sympy as sp
-from sympy.parsing.sympy_parser import auto_number, parse_expr
 
 from . import _validate
+from .formula import to_expression
 
 __all__ = ["LindstedtResult", "LindstedtSymbols", "lindstedt"]
 
@@ -41,146 +38,6 @@ A = sp.Symbol("a", positive=True)
 EPS = sp.Symbol("epsilon", real=True)
 X = sp.Symbol("x", real=True)
 V = sp.Symbol("v", real=True)
-
-
-# ---------------------------------------------------------------------------------------
-# Safe parsing of user-typed formulas (shared by the sibling modules)
-# ---------------------------------------------------------------------------------------
-_MAX_TEXT = 500
-_MAX_EXPONENT = 64
-_BINOPS = (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
-_UNARY = (ast.UAdd, ast.USub)
-
-
-def _constant_value(node: ast.AST) -> Fraction | None:
-    """Value of a purely numeric sub-tree without powers, or None if it is not one."""
-    if isinstance(node, ast.Constant) and type(node.value) in (int, float):
-        return Fraction(node.value)
-    if isinstance(node, ast.UnaryOp) and isinstance(node.op, _UNARY):
-        inner = _constant_value(node.operand)
-        if inner is None:
-            return None
-        return -inner if isinstance(node.op, ast.USub) else inner
-    if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div)):
-        left, right = _constant_value(node.left), _constant_value(node.right)
-        if left is None or right is None:
-            return None
-        if isinstance(node.op, ast.Add):
-            return left + right
-        if isinstance(node.op, ast.Sub):
-            return left - right
-        if isinstance(node.op, ast.Mult):
-            return left * right
-        return None if right == 0 else left / right
-    return None
-
-
-def _check_node(node: ast.AST, names: set[str], functions: set[str], param: str) -> None:
-    """Walk the syntax tree and accept only arithmetic on whitelisted names."""
-    if isinstance(node, ast.Expression):
-        _check_node(node.body, names, functions, param)
-    elif isinstance(node, ast.Constant):
-        if type(node.value) not in (int, float):
-            raise ValueError(f"{param}: only real number literals are allowed, got {node.value!r}")
-    elif isinstance(node, ast.Name):
-        if node.id not in names:
-            allowed = ", ".join(sorted(names | functions))
-            raise ValueError(f"{param}: unknown name {node.id!r}; allowed names are {allowed}")
-    elif isinstance(node, ast.UnaryOp) and isinstance(node.op, _UNARY):
-        _check_node(node.operand, names, functions, param)
-    elif isinstance(node, ast.BinOp) and isinstance(node.op, _BINOPS):
-        _check_node(node.left, names, functions, param)
-        _check_node(node.right, names, functions, param)
-        if isinstance(node.op, ast.Pow):
-            value = _constant_value(node.right)
-            if value is None or abs(value) > _MAX_EXPONENT:
-                raise ValueError(
-                    f"{param}: exponents must be numbers of magnitude <= {_MAX_EXPONENT}"
-                )
-    elif isinstance(node, ast.Call):
-        if not (isinstance(node.func, ast.Name) and node.func.id in functions):
-            raise ValueError(f"{param}: only the functions {sorted(functions)} may be called")
-        if node.keywords or len(node.args) != 1:
-            raise ValueError(f"{param}: {node.func.id}() takes exactly one argument")
-        _check_node(node.args[0], names, functions, param)
-    else:
-        raise ValueError(f"{param}: unsupported syntax {type(node).__name__!r} in formula")
-
-
-def parse_formula(
-    text: str, symbols: Mapping[str, sp.Basic], functions: Mapping[str, Any], param: str
-) -> sp.Expr:
-    """Parse a user-typed formula safely into a SymPy expression.
-
-    The text is first checked on its Python syntax tree: only number literals, the names in
-    ``symbols``, calls of the names in ``functions`` with one argument, ``+ - * / **`` (or
-    ``^``) and numeric exponents of moderate size pass. Only then is it handed to SymPy's
-    ``parse_expr`` with exactly these names and no builtins. Nothing is ever evaluated by
-    ``eval`` on raw text.
-    """
-    if len(text) > _MAX_TEXT:
-        raise ValueError(f"{param}: formula longer than {_MAX_TEXT} characters")
-    source = text.replace("^", "**").strip()
-    if not source:
-        raise ValueError(f"{param}: empty formula")
-    try:
-        tree = ast.parse(source, mode="eval")
-    except SyntaxError as exc:
-        raise ValueError(f"{param}: cannot parse {text!r} ({exc.msg})") from None
-    names = set(symbols)
-    _check_node(tree, names | set(functions), set(functions), param)
-    local = {**dict(functions), **dict(symbols)}
-    glob: dict[str, Any] = {
-        "__builtins__": {},
-        "Integer": sp.Integer,
-        "Float": sp.Float,
-        "Rational": sp.Rational,
-    }
-    try:
-        expr = parse_expr(
-            source, local_dict=local, global_dict=glob, transformations=(auto_number,)
-        )
-    except Exception as exc:  # SymPy raises many kinds of errors on odd input
-        raise ValueError(f"{param}: cannot interpret {text!r} ({exc})") from None
-    return sp.sympify(expr)
-
-
-def to_expression(
-    value: Any,
-    symbols: Mapping[str, sp.Symbol],
-    param: str,
-    functions: Mapping[str, Any] | None = None,
-) -> sp.Expr:
-    """A SymPy expression in the canonical ``symbols`` from an expression, number or string.
-
-    Free symbols of a SymPy expression are matched by *name* (whatever their assumptions) and
-    replaced by the canonical ones; any other free symbol is an error.
-    """
-    if isinstance(value, str):
-        expr = parse_formula(value, symbols, functions or {}, param)
-    elif isinstance(value, sp.Basic):
-        expr = value
-    elif isinstance(value, (float, np.floating)):
-        expr = sp.nsimplify(float(value), rational=True)
-    elif isinstance(value, (int, np.integer)) and not isinstance(value, bool):
-        expr = sp.Integer(int(value))
-    elif isinstance(value, Fraction):
-        expr = sp.Rational(value.numerator, value.denominator)
-    else:
-        raise ValueError(
-            f"{param} must be a SymPy expression or a formula string, got {type(value).__name__}"
-        )
-    if not isinstance(expr, sp.Expr):
-        raise ValueError(f"{param} must be a scalar expression, got {expr!r}")
-    extra = sorted(s.name for s in expr.free_symbols if s.name not in symbols)
-    if extra:
-        raise ValueError(
-            f"{param} may depend on {sorted(symbols)} only, but contains {', '.join(extra)}"
-        )
-    expr = expr.xreplace({s: symbols[s.name] for s in expr.free_symbols})
-    if expr.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
-        raise ValueError(f"{param} must be finite, got {expr}")
-    return expr
 
 
 # ---------------------------------------------------------------------------------------

@@ -33,7 +33,8 @@ import sympy as sp
 from scipy.special import ai_zeros
 
 from . import _validate
-from .lindstedt import X, to_expression
+from .formula import to_expression
+from .lindstedt import X
 
 __all__ = ["AIRY_ALPHA", "AsymptoticRangeWarning", "RelaxationResult", "SlowBranch", "relaxation"]
 

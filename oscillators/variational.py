@@ -29,7 +29,8 @@ from typing import Any
 import sympy as sp
 
 from . import _validate
-from .lindstedt import EPS, TAU, A, X, _rational_coefficients, to_expression
+from .formula import to_expression
+from .lindstedt import EPS, TAU, A, X, _rational_coefficients
 
 __all__ = ["VariationalResult", "VariationalStep", "action_integrand", "variational"]
 

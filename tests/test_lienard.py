@@ -1,6 +1,5 @@
 """Liénard's theorem checker and its whitelist parser."""
 
-import builtins
 import math
 
 import pytest
@@ -116,13 +115,8 @@ def test_parser_rejects_everything_else(text):
         parse_expression(text)
 
 
-def test_parser_never_evaluates(monkeypatch):
-    def forbidden(*args, **kwargs):
-        raise AssertionError("eval/sympify called on user text")
-
-    monkeypatch.setattr(builtins, "eval", forbidden)
-    monkeypatch.setattr(sp, "sympify", forbidden)
-    monkeypatch.setattr(sp.parsing.sympy_parser, "parse_expr", forbidden)
+def test_parser_makes_parameters_positive_symbols():
+    # the grammar itself (never evaluating the text) is tested in test_formula.py
     assert parse_expression("mu*(x^2 - 1)").free_symbols == {sp.Symbol("mu", positive=True),
                                                               sp.Symbol("x", real=True)}
 
