@@ -22,6 +22,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from ._explorer import explorer
 from .accuracy import duffing_error_growth
 
 __all__ = [
@@ -66,29 +67,13 @@ def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
     Returns the widget box; its ``children[-1]`` is the output area.
     """
     import ipywidgets as w
-    from IPython.display import display
 
-    s_eps = w.FloatSlider(value=eps, min=-0.9, max=2.0, step=0.05, description="ε")
-    s_a = w.FloatSlider(value=a, min=0.1, max=1.0, step=0.05, description="a")
-    s_order = w.IntSlider(value=order, min=0, max=6, description="order")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        out.clear_output(wait=True)
-        with out:
-            try:
-                fig = draw_duffing_comparison(s_eps.value, s_a.value, order=s_order.value,
-                                              t_end=t_end)
-            except ValueError as err:  # e.g. softening spring above its separatrix
-                print(f"no periodic solution: {err}")
-                return
-            display(fig)
-            plt.close(fig)
-
-    for s in (s_eps, s_a, s_order):
-        s.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_eps, s_a, s_order]), out])
+    controls = [w.FloatSlider(value=eps, min=-0.9, max=2.0, step=0.05, description="ε"),
+                w.FloatSlider(value=a, min=0.1, max=1.0, step=0.05, description="a"),
+                w.IntSlider(value=order, min=0, max=6, description="order")]
+    # a ValueError: e.g. a softening spring above its separatrix
+    return explorer(lambda e, a_, n: draw_duffing_comparison(e, a_, order=n, t_end=t_end),
+                    controls, failure="no periodic solution")
 
 
 def hoop_levels(omega: float) -> list[float]:
@@ -129,18 +114,6 @@ def draw_hoop(omega: float) -> Figure:
 def hoop_explorer(omega: float = 2.0) -> Any:
     """A slider for the spin rate ω of the hoop; redraws :func:`draw_hoop`."""
     import ipywidgets as w
-    from IPython.display import display
 
-    s_omega = w.FloatSlider(value=omega, min=0.0, max=3.0, step=0.05, description="ω")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        out.clear_output(wait=True)
-        with out:
-            fig = draw_hoop(s_omega.value)
-            display(fig)
-            plt.close(fig)
-
-    s_omega.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_omega]), out])
+    return explorer(draw_hoop,
+                    [w.FloatSlider(value=omega, min=0.0, max=3.0, step=0.05, description="ω")])

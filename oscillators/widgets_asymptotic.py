@@ -31,6 +31,7 @@ import numpy as np
 import sympy as sp
 from matplotlib.figure import Figure
 
+from ._explorer import explorer
 from .asymptotics import envelope_comparison, relaxation_system, relaxation_waveform
 from .cycles import limit_cycle
 from .lindstedt import X
@@ -79,27 +80,10 @@ def envelope_explorer(
     Returns the widget box; its ``children[-1]`` is the output area.
     """
     import ipywidgets as w
-    from IPython.display import display
 
-    s_eps = w.FloatSlider(value=eps, min=0.01, max=1.0, step=0.01, description="ε")
-    s_a0 = w.FloatSlider(value=a0, min=0.1, max=5.0, step=0.05, description="a₀")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        out.clear_output(wait=True)
-        with out:
-            try:
-                fig = draw_envelope_comparison(f, s_eps.value, s_a0.value)
-            except ValueError as err:
-                print(f"cannot draw: {err}")
-                return
-            display(fig)
-            plt.close(fig)
-
-    for s in (s_eps, s_a0):
-        s.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_eps, s_a0]), out])
+    controls = [w.FloatSlider(value=eps, min=0.01, max=1.0, step=0.01, description="ε"),
+                w.FloatSlider(value=a0, min=0.1, max=5.0, step=0.05, description="a₀")]
+    return explorer(lambda e, a: draw_envelope_comparison(f, e, a), controls)
 
 
 def draw_relaxation_comparison(phi: Any = "x**2 - 1", mu: float = 10.0) -> Figure:
@@ -160,23 +144,8 @@ def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
     Returns the widget box; its ``children[-1]`` is the output area.
     """
     import ipywidgets as w
-    from IPython.display import display
 
     result = phi if isinstance(phi, RelaxationResult) else relaxation(phi)
-    s_mu = w.FloatLogSlider(value=mu, base=10, min=0, max=3, step=0.05, description="μ")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        out.clear_output(wait=True)
-        with out:
-            try:
-                fig = draw_relaxation_comparison(result, s_mu.value)
-            except ValueError as err:
-                print(f"cannot draw: {err}")
-                return
-            display(fig)
-            plt.close(fig)
-
-    s_mu.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_mu]), out])
+    return explorer(lambda m: draw_relaxation_comparison(result, m),
+                    [w.FloatLogSlider(value=mu, base=10, min=0, max=3, step=0.05,
+                                      description="μ")])

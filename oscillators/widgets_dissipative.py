@@ -30,6 +30,7 @@ import sympy as sp
 from matplotlib.figure import Figure
 
 from . import _validate as val
+from ._explorer import explorer
 from .dissipative_plots import (
     coulomb_energy_diagram,
     coulomb_phase_diagram,
@@ -118,20 +119,6 @@ def draw_turbulent(alpha: float, x0: float, potential: str = "linear", n: int = 
     return fig
 
 
-def _show(out: Any, draw: Any, *args: Any) -> None:
-    from IPython.display import display
-
-    out.clear_output(wait=True)
-    with out:
-        try:
-            fig = draw(*args)
-        except ValueError as err:
-            print(err)
-            return
-        display(fig)
-        plt.close(fig)
-
-
 def damped_pendulum_explorer(delta: float = 0.1) -> Any:
     """A slider for Lehr's damping ratio; redraws :func:`damped_pendulum_figure`.
 
@@ -139,16 +126,8 @@ def damped_pendulum_explorer(delta: float = 0.1) -> Any:
     """
     import ipywidgets as w
 
-    s_delta = w.FloatSlider(value=delta, min=0.0, max=1.5, step=0.05, description="δ")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        _show(out, lambda d: damped_pendulum_figure(d, n_starts=6, t_end=30.0, density=0.5),
-              s_delta.value)
-
-    s_delta.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_delta]), out])
+    return explorer(lambda d: damped_pendulum_figure(d, n_starts=6, t_end=30.0, density=0.5),
+                    [w.FloatSlider(value=delta, min=0.0, max=1.5, step=0.05, description="δ")])
 
 
 def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
@@ -158,17 +137,9 @@ def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
     """
     import ipywidgets as w
 
-    s_c0 = w.FloatSlider(value=c0, min=0.05, max=1.5, step=0.05, description="f0/k")
-    s_x0 = w.FloatSlider(value=x0, min=-6.0, max=6.0, step=0.1, description="x0")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        _show(out, draw_coulomb, s_c0.value, s_x0.value)
-
-    for s in (s_c0, s_x0):
-        s.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_c0, s_x0]), out])
+    return explorer(draw_coulomb,
+                    [w.FloatSlider(value=c0, min=0.05, max=1.5, step=0.05, description="f0/k"),
+                     w.FloatSlider(value=x0, min=-6.0, max=6.0, step=0.1, description="x0")])
 
 
 def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "linear") -> Any:
@@ -179,15 +150,7 @@ def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "l
     """
     import ipywidgets as w
 
-    s_alpha = w.FloatSlider(value=alpha, min=0.1, max=3.0, step=0.1, description="α")
-    s_x0 = w.FloatSlider(value=x0, min=-3.1, max=3.1, step=0.05, description="x0")
-    d_pot = w.Dropdown(options=["linear", "pendulum"], value=potential, description="U")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        _show(out, draw_turbulent, s_alpha.value, s_x0.value, d_pot.value)
-
-    for s in (s_alpha, s_x0, d_pot):
-        s.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_alpha, s_x0, d_pot]), out])
+    controls = [w.FloatSlider(value=alpha, min=0.1, max=3.0, step=0.1, description="α"),
+                w.FloatSlider(value=x0, min=-3.1, max=3.1, step=0.05, description="x0"),
+                w.Dropdown(options=["linear", "pendulum"], value=potential, description="U")]
+    return explorer(draw_turbulent, controls)

@@ -30,7 +30,8 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from . import _validate as val
-from .cycles import NoCycleError, limit_cycle
+from ._explorer import explorer
+from .cycles import limit_cycle
 from .models import van_der_pol
 from .nonsmooth import BeltFriction, StickSlipCycle, stick_slip, stick_slip_cycle
 from .self_excited import TrappingRegion, stick_intervals
@@ -145,27 +146,10 @@ def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0) -> Any:
     Returns the widget box; its ``children[-1]`` is the output area.
     """
     import ipywidgets as w
-    from IPython.display import display
 
-    s_mu = w.FloatLogSlider(value=mu, base=10, min=-2, max=1.5, step=0.05, description="μ")
-    s_x0 = w.FloatSlider(value=x0, min=0.1, max=5.0, step=0.1, description="x(0)")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        out.clear_output(wait=True)
-        with out:
-            try:
-                fig = draw_van_der_pol(s_mu.value, start=(s_x0.value, 0.0))
-            except ValueError as err:
-                print(f"cannot draw: {err}")
-                return
-            display(fig)
-            plt.close(fig)
-
-    for s in (s_mu, s_x0):
-        s.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_mu, s_x0]), out])
+    controls = [w.FloatLogSlider(value=mu, base=10, min=-2, max=1.5, step=0.05, description="μ"),
+                w.FloatSlider(value=x0, min=0.1, max=5.0, step=0.1, description="x(0)")]
+    return explorer(lambda m, x: draw_van_der_pol(m, start=(x, 0.0)), controls)
 
 
 # -- stick-slip ------------------------------------------------------------------------------
@@ -278,25 +262,9 @@ def stick_slip_explorer(v0: float = 0.5, delta: float = 0.01) -> Any:
     """Sliders for the belt speed ``v0`` and the damping ``delta``; redraws
     :func:`draw_stick_slip`. Returns the widget box; ``children[-1]`` is the output."""
     import ipywidgets as w
-    from IPython.display import display
 
-    s_v0 = w.FloatSlider(value=v0, min=0.05, max=1.5, step=0.05, description="v0")
-    s_delta = w.FloatSlider(value=delta, min=0.0, max=0.2, step=0.005, description="δ",
-                            readout_format=".3f")
-    out = w.Output()
-
-    def redraw(*_: Any) -> None:
-        out.clear_output(wait=True)
-        with out:
-            try:
-                fig = draw_stick_slip(s_v0.value, s_delta.value)
-            except (NoCycleError, ValueError) as err:
-                print(f"no stick-slip cycle: {err}")
-                return
-            display(fig)
-            plt.close(fig)
-
-    for s in (s_v0, s_delta):
-        s.observe(redraw, names="value")
-    redraw()
-    return w.VBox([w.HBox([s_v0, s_delta]), out])
+    controls = [w.FloatSlider(value=v0, min=0.05, max=1.5, step=0.05, description="v0"),
+                w.FloatSlider(value=delta, min=0.0, max=0.2, step=0.005, description="δ",
+                              readout_format=".3f")]
+    # NoCycleError is a ValueError
+    return explorer(draw_stick_slip, controls, failure="no stick-slip cycle")
