@@ -10,7 +10,8 @@ in this run and compared with a tight reference computed twice, independently:
 ``limit_cycle`` at ``rtol = 1e-13`` and a Radau half-period iteration at ``rtol = 1e-12``
 in Liénard coordinates written out here.
 
-Run: ``.venv/bin/python benchmarks/bench_limit_cycle.py`` (about ten seconds).
+Run: ``.venv/bin/python benchmarks/bench_limit_cycle.py`` (about twenty seconds, most of it
+the plain Radau runs).
 """
 
 from __future__ import annotations
