@@ -186,8 +186,9 @@ def _dedupe_scripts(app: Sphinx, pagename: str, templatename: str, context: dict
 def package_hash() -> str:
     """A hash of the package's source: the notebooks' results depend on it."""
     digest = hashlib.sha256()
-    for path in sorted(pathlib.Path(__file__).resolve().parent.glob("*.py")):
-        digest.update(path.name.encode() + b"\0" + path.read_bytes())
+    root = pathlib.Path(__file__).resolve().parent
+    for path in sorted(root.rglob("*.py")):  # subpackages included (check/, nonsmooth/)
+        digest.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes())
     return digest.hexdigest()
 
 

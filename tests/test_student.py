@@ -151,7 +151,7 @@ class Fingerprints:
             allowed_text.append(other_lines)
             if sol_lines.strip():
                 self.solution[path.name] = [sol_lines]
-        for path in sorted((root / "oscillators").glob("*.py")):
+        for path in sorted((root / "oscillators").rglob("*.py")):
             allowed_text.append(path.read_text(encoding="utf-8"))
         for name in ("_config.yml", "_toc.yml"):
             if (root / name).exists():
