@@ -71,6 +71,26 @@ def integer(name: str, value: int, low: int | None = None) -> int:
     return out
 
 
+def real_array(name: str, value: object) -> np.ndarray:
+    """Return ``value`` (a number or an array of them) as a float array, or raise.
+
+    Booleans, ``None``, strings and complex numbers are refused (``np.asarray(None,
+    dtype=float)`` would be a silent NaN); objects that convert to a float (SymPy numbers)
+    are accepted. Non-finite entries are left to the caller, whose admissible range differs.
+    """
+    try:
+        raw = np.asarray(value)
+    except (TypeError, ValueError):  # ragged sequences
+        raw = None
+    if raw is not None and (raw.dtype.kind in "iuf" or (raw.dtype.kind == "O" and not any(
+            v is None or isinstance(v, (bool, str, bytes, complex)) for v in raw.ravel()))):
+        try:
+            return np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            pass
+    raise ValueError(f"{name} must be a real number or an array of them, got {value!r}")
+
+
 def state(name: str, value: Sequence[float] | np.ndarray) -> np.ndarray:
     """Return a finite initial state as an array of shape (2,) or (n, 2).
 

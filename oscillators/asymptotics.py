@@ -210,10 +210,7 @@ def vdp_period_series(mu: Any, order: int = 2) -> Array | float:
     order = _validate.integer("order", order, low=0)
     if order > 2:
         raise ValueError(f"order must be 0, 1 or 2, got {order}")
-    try:
-        m = np.asarray(mu, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"mu must be a real number or an array of them, got {mu!r}") from None
+    m = _validate.real_array("mu", mu)
     if not np.all(np.isfinite(m)) or np.any(m < 0):
         raise ValueError(f"mu must be finite and >= 0, got {mu!r}")
     if np.any(m > SMALL_MU_MAX):

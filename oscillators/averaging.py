@@ -341,7 +341,7 @@ class AveragingResult:
     # -- values -----------------------------------------------------------------------
     @staticmethod
     def _amplitudes(a: Any, *, strict: bool) -> Array:
-        arr = _real_array("a", a)
+        arr = _validate.real_array("a", a)
         if not np.all(np.isfinite(arr)):
             raise ValueError(f"a must contain finite numbers only, got {a!r}")
         if strict and np.any(arr <= 0):
@@ -424,7 +424,7 @@ class AveragingResult:
         An amplitude that reaches zero stays there.
         """
         a0 = _validate.positive("a0", a0)
-        etas = _real_array("eta", eta)
+        etas = _validate.real_array("eta", eta)
         if not np.all(np.isfinite(etas)) or np.any(etas < 0):
             raise ValueError(f"eta must contain finite numbers >= 0, got {eta!r}")
         flat = etas.ravel()
@@ -469,15 +469,6 @@ class AveragingResult:
             raise RuntimeError(f"integrating the amplitude equation failed: {sol.message}")
         out[: sol.y.shape[1]] = sol.y[0]
         return np.maximum(out, 0.0)[np.argsort(order)]
-
-
-def _real_array(name: str, value: Any) -> Array:
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"{name} must be a real number or an array of them, got {value!r}"
-        ) from None
 
 
 def _bernoulli_values(p: float, q: float, k: float, a0: float, etas: Array) -> Array:

@@ -176,15 +176,6 @@ def _inverse_series(w: list[LPoly]) -> list[LPoly]:
     return inv
 
 
-def _real_array(name: str, value: Any) -> np.ndarray:
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"{name} must be a real number or an array of them, got {value!r}"
-        ) from None
-
-
 class LindstedtSymbols(NamedTuple):
     """The SymPy symbols of a Lindstedt result: stretched time, amplitude, small parameter."""
 
@@ -235,7 +226,7 @@ class LindstedtResult:
         return any(p < 0 for c in coefficient_sets for p in c)
 
     def _args(self, eps: Any, a: Any) -> tuple[np.ndarray, np.ndarray]:
-        e, amp = _real_array("eps", eps), _real_array("a", a)
+        e, amp = _validate.real_array("eps", eps), _validate.real_array("a", a)
         if not (np.all(np.isfinite(e)) and np.all(np.isfinite(amp))):
             raise ValueError(f"eps and a must be finite real numbers, got {eps!r}, {a!r}")
         if self._negative_powers and np.any(amp == 0):
@@ -259,7 +250,7 @@ class LindstedtResult:
 
     def x_at(self, tau: Any, eps: Any, a: Any) -> np.ndarray | float:
         """``x`` at stretched times ``tau`` (use ``tau = omega_at(eps, a) * t``)."""
-        tt = _real_array("tau", tau)
+        tt = _validate.real_array("tau", tau)
         if not np.all(np.isfinite(tt)):
             raise ValueError(f"tau must contain finite numbers only, got {tau!r}")
         e, amp = self._args(eps, a)
@@ -271,7 +262,7 @@ class LindstedtResult:
 
     def x_time(self, t: Any, eps: Any, a: Any) -> np.ndarray | float:
         """``x`` at physical times ``t``, through ``tau = omega(eps, a) * t``."""
-        tt = _real_array("t", t)
+        tt = _validate.real_array("t", t)
         return self.x_at(tt * np.asarray(self.omega_at(eps, a)), eps, a)
 
     def lambdify(self, name: str = "omega") -> Callable[..., Any]:

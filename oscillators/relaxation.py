@@ -129,10 +129,7 @@ class RelaxationResult:
         terms = _validate.integer("terms", terms, low=1)
         if terms > 2:
             raise ValueError(f"terms must be 1 or 2, got {terms}")
-        try:
-            m = np.asarray(mu, dtype=float)
-        except (TypeError, ValueError):
-            raise ValueError(f"mu must be a real number or an array of them, got {mu!r}") from None
+        m = _validate.real_array("mu", mu)
         if not np.all(np.isfinite(m)) or np.any(m <= 0):
             raise ValueError(f"mu must be finite and > 0, got {mu!r}")
         if np.any(m < MU_MIN_ASYMPTOTIC):
