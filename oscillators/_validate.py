@@ -91,6 +91,14 @@ def real_array(name: str, value: object) -> np.ndarray:
     raise ValueError(f"{name} must be a real number or an array of them, got {value!r}")
 
 
+def finite_array(name: str, value: object) -> np.ndarray:
+    """:func:`real_array` with every entry finite (times, arguments of exact solutions)."""
+    arr = real_array(name, value)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must contain finite numbers only, got {value!r}")
+    return arr
+
+
 def state(name: str, value: Sequence[float] | np.ndarray) -> np.ndarray:
     """Return a finite initial state as an array of shape (2,) or (n, 2).
 

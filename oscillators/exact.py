@@ -61,7 +61,7 @@ def cn_sn_dn(u: Array | float, m: float) -> tuple[Array, Array, Array]:
     (True, True)
     """
     m = val.in_range("m", m, high=1.0, high_open=True)
-    u = np.asarray(u, dtype=float)
+    u = val.finite_array("u", u)
     if m >= 0:
         sn, cn, dn, _ = ellipj(u, m)
         return cn, sn, dn
@@ -100,12 +100,12 @@ class DuffingSolution:
 
     def x(self, t: Array | float) -> Array:
         """``x(t) = a cn(b t | m)``, textbook Eq. (5.12)."""
-        cn, _, _ = cn_sn_dn(self.b * np.asarray(t, float), self.m)
+        cn, _, _ = cn_sn_dn(self.b * val.finite_array("t", t), self.m)
         return self.a * cn
 
     def v(self, t: Array | float) -> Array:
         """``x'(t) = -a b sn(b t | m) dn(b t | m)``."""
-        _, sn, dn = cn_sn_dn(self.b * np.asarray(t, float), self.m)
+        _, sn, dn = cn_sn_dn(self.b * val.finite_array("t", t), self.m)
         return -self.a * self.b * sn * dn
 
     @property
@@ -178,13 +178,13 @@ class PendulumSolution:
     def x(self, t: Array | float) -> Array:
         """The angle ``phi(t)``."""
         k = math.sqrt(self.m)
-        _, sn, _ = cn_sn_dn(_ellipk(self.m) + self.omega0 * np.asarray(t, float), self.m)
+        _, sn, _ = cn_sn_dn(_ellipk(self.m) + self.omega0 * val.finite_array("t", t), self.m)
         return 2.0 * np.arcsin(np.clip(k * sn, -1.0, 1.0))
 
     def v(self, t: Array | float) -> Array:
         """The angular velocity ``phi'(t)``."""
         k = math.sqrt(self.m)
-        cn, _, _ = cn_sn_dn(_ellipk(self.m) + self.omega0 * np.asarray(t, float), self.m)
+        cn, _, _ = cn_sn_dn(_ellipk(self.m) + self.omega0 * val.finite_array("t", t), self.m)
         return 2.0 * k * self.omega0 * cn
 
 
@@ -237,7 +237,7 @@ class LinearDampedSolution:
     nu: float
 
     def _cs(self, t: Array | float) -> tuple[Array, Array]:
-        t = np.asarray(t, float)
+        t = val.finite_array("t", t)
         d = self.delta
         if self.regime in ("undamped", "underdamped"):
             decay = np.exp(-d * t)

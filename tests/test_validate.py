@@ -38,3 +38,13 @@ def test_public_functions_refuse_non_numbers_by_name(call, name):
 def test_range_is_still_checked_after_conversion(bad):
     with pytest.raises(ValueError, match="mu must be finite"):
         osc.vdp_period_series(bad)
+
+
+@pytest.mark.parametrize("bad", [None, float("nan"), [0.0, float("inf")], "abc"])
+def test_exact_solutions_refuse_bad_times(bad):
+    for sol in (osc.duffing_exact(0.5, 1.0), osc.pendulum_exact(1.0),
+                osc.linear_damped_exact(0.1)):
+        with pytest.raises(ValueError, match="t must"):
+            sol.x(bad)
+    with pytest.raises(ValueError, match="u must"):
+        osc.cn_sn_dn(bad, 0.5)
