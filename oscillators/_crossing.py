@@ -130,7 +130,7 @@ def integrate_to_crossing(
     """
     if method not in SOLVERS:
         raise ValueError(f"method must be one of {tuple(SOLVERS)}, got {method!r}")
-    if direction not in (1, -1, 1.0, -1.0):
+    if direction not in (1, -1):  # 1.0 and -1.0 match too (1 == 1.0)
         raise ValueError(f"direction must be 1 or -1, got {direction!r}")
     if not t_bound > t0:
         raise ValueError(f"t_bound must be > t0 = {t0!r}, got {t_bound!r}")

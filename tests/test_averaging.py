@@ -31,29 +31,26 @@ CASES = {
 }
 
 
-def _quad_a_eta(func, a: float) -> float:
-    """Textbook (5.31) by scipy.integrate.quad, independently of the package."""
+def _period_mean(func, a: float, weight) -> float:
+    """(1/2 pi) times the integral of f(a cos s, -a sin s) weight(s) over a period, by quad."""
     value, _ = quad(
-        lambda s: func(a * np.cos(s), -a * np.sin(s)) * np.sin(s),
+        lambda s: func(a * np.cos(s), -a * np.sin(s)) * weight(s),
         0,
         2 * np.pi,
         points=[np.pi / 2, np.pi, 3 * np.pi / 2],
         limit=200,
         epsabs=1e-13,
     )
-    return -value / (2 * np.pi)
+    return value / (2 * np.pi)
+
+
+def _quad_a_eta(func, a: float) -> float:
+    """Textbook (5.31) by scipy.integrate.quad, independently of the package."""
+    return -_period_mean(func, a, np.sin)
 
 
 def _quad_omega1(func, a: float) -> float:
-    value, _ = quad(
-        lambda s: func(a * np.cos(s), -a * np.sin(s)) * np.cos(s),
-        0,
-        2 * np.pi,
-        points=[np.pi / 2, np.pi, 3 * np.pi / 2],
-        limit=200,
-        epsabs=1e-13,
-    )
-    return -value / (2 * np.pi * a)
+    return -_period_mean(func, a, np.cos) / a
 
 
 @pytest.mark.parametrize("name", list(CASES))
