@@ -22,7 +22,7 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $(STAMP)
 
 book: $(STAMP)
-	$(PY) -m oscillators.execute .
+	$(PY) -m bookkit.execute .
 	$(VENV)/bin/jupyter-book build . --builder html $(JB_FLAGS)
 
 test: $(STAMP)
@@ -32,14 +32,14 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 
 check-notebooks: $(STAMP)
-	$(PY) -m oscillators.notebook_format --check book
+	$(PY) -m bookkit.notebooks --check book
 
 clean-notebooks: $(STAMP)
-	$(PY) -m oscillators.notebook_format book
+	$(PY) -m bookkit.notebooks book
 
 # re-run notebooks and store them, recording the outputs of nbval-check-output cells
 record-notebooks: $(STAMP)
-	$(PY) -m oscillators.notebook_format --execute $(or $(NB),book)
+	$(PY) -m bookkit.notebooks --execute $(or $(NB),book)
 
 lab: $(STAMP)
 	$(PY) -m pip install --quiet jupyterlab
@@ -57,4 +57,4 @@ clean:
 # added, HTML built with the same flags; other values e.g. STUDENT_ARGS="--set 5.3:eps=0.2"
 .PHONY: student
 student: $(STAMP)
-	$(PY) -m oscillators.student --jb-flags="$(JB_FLAGS)" $(STUDENT_ARGS)
+	$(PY) -m bookkit.student --jb-flags="$(JB_FLAGS)" $(STUDENT_ARGS)

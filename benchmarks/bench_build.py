@@ -69,8 +69,8 @@ def slowest(cache: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
 def alone(root: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
     """Each notebook executed by itself (kernel start included), the slowest first."""
     sys.path.insert(0, str(ROOT))
-    from oscillators.execute import toc_notebooks
-    from oscillators.notebook_format import execute
+    from bookkit.execute import toc_notebooks
+    from bookkit.notebooks import execute
 
     times = []
     for path in toc_notebooks(root):

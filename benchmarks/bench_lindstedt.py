@@ -1,4 +1,4 @@
-"""Speed of ``oscillators.lindstedt`` against a plain SymPy Poincaré–Lindstedt route.
+"""Speed of ``oscillators.asymptotics.lindstedt`` against a plain SymPy Poincaré–Lindstedt route.
 
 Run with ``python benchmarks/bench_lindstedt.py`` (``make bench``). It prints the time of
 ``lindstedt(x**3, 8)`` and of order 12, then runs the straightforward SymPy route on the same
@@ -17,7 +17,7 @@ import time
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from oscillators.lindstedt import lindstedt
+from oscillators.asymptotics.lindstedt import lindstedt
 
 TAU = sp.Symbol("tau", real=True)
 A = sp.Symbol("a", positive=True)
@@ -66,8 +66,8 @@ def main() -> None:
     x = sp.Symbol("x")
     t8, _ = _timed(lindstedt, x**3, 8)
     t12, _ = _timed(lindstedt, x**3, 12)
-    print(f"oscillators.lindstedt(x**3, 8):  {t8 * 1e3:8.1f} ms")
-    print(f"oscillators.lindstedt(x**3, 12): {t12 * 1e3:8.1f} ms")
+    print(f"oscillators.asymptotics.lindstedt(x**3, 8):  {t8 * 1e3:8.1f} ms")
+    print(f"oscillators.asymptotics.lindstedt(x**3, 12): {t12 * 1e3:8.1f} ms")
     print(f"plain SymPy route (expand/TR8/solve/dsolve), budget {args.budget:g} s:")
     reached, plain_time = 0, 0.0
     for order, elapsed, omega in plain_sympy_orders(args.budget):

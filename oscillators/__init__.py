@@ -1,10 +1,22 @@
-"""oscillators: the tested package behind the executable companion to the textbook chapter
+"""oscillators: the tested science behind the executable companion to the textbook chapter
 "Autonomous Single Oscillator" (conservative, dissipative and self-excited oscillators with one
 degree of freedom).
 
-The system objects live in :mod:`oscillators.models` (and :mod:`oscillators.nonsmooth` for
-friction); analyses are functions applied to them: :func:`simulate`, :func:`period`,
-:func:`limit_cycle`, :func:`lindstedt`, :func:`averaging`, ...
+A system is data (:mod:`oscillators.models`); analyses are functions applied to it. The
+layers, each depending only on the ones before it:
+
+- :mod:`oscillators.core`: System, Trajectory, Event, simulate, the formula grammar;
+- :mod:`oscillators.models`: the system factories, friction in :mod:`oscillators.models.friction`;
+- :mod:`oscillators.analysis`: energy and period, exact solutions, fixed points,
+  bifurcations, manifolds, limit cycles, Lienard's theorem, energy balance;
+- :mod:`oscillators.asymptotics`: Lindstedt-Poincare, variational route, averaging,
+  relaxation;
+- :mod:`oscillators.figures`: every figure, ``draw_*(...) -> Figure``;
+- :mod:`oscillators.teaching`: the explorers (``osc.explorers``) and the answer checkers
+  (``osc.check``).
+
+This namespace holds the names a chapter uses most; everything else is reached through the
+layer it belongs to, e.g. ``osc.figures.draw_phase_portrait``.
 
 Examples
 --------
@@ -13,33 +25,126 @@ Examples
 True
 """
 
-from . import check as check  # answer checkers: osc.check.exercise_5_3_period(...)
-from .accuracy import *  # noqa: F403
-from .asymptotics import *  # noqa: F403
-from .averaging import *  # noqa: F403
-from .bifurcation import *  # noqa: F403
-from .book import *  # noqa: F403
-from .conservative import *  # noqa: F403
-from .cycles import *  # noqa: F403
-from .dissipative_plots import *  # noqa: F403
-from .exact import *  # noqa: F403
-from .lienard import *  # noqa: F403
-from .lindstedt import *  # noqa: F403
-from .manifolds import *  # noqa: F403
-from .models import *  # noqa: F403
-from .nonsmooth import *  # noqa: F403
-from .plot import *  # noqa: F403
-from .relaxation import *  # noqa: F403
-from .self_excited import *  # noqa: F403
-from .simulate import *  # noqa: F403
-from .sketches import *  # noqa: F403
-from .stability import *  # noqa: F403
-from .symbolic import *  # noqa: F403
-from .systems import *  # noqa: F403
-from .variational import *  # noqa: F403
-from .widgets import *  # noqa: F403
-from .widgets_asymptotic import *  # noqa: F403
-from .widgets_dissipative import *  # noqa: F403
-from .widgets_self_excited import *  # noqa: F403
+from oscillators import analysis, asymptotics, core, figures, models, teaching
+from oscillators.analysis import (
+    NoCycleError,
+    critical_points,
+    duffing_exact,
+    energy_form,
+    energy_per_turn,
+    fixed_points,
+    lienard_conditions,
+    limit_cycle,
+    limit_cycles,
+    linear_damped_exact,
+    linearise,
+    pendulum_exact,
+    period,
+    phase_curve,
+    return_map,
+    separatrices,
+    separatrix_energy,
+    stick_slip_cycle,
+    trapping_region,
+    turning_points,
+)
+from oscillators.asymptotics import (
+    averaging,
+    lindstedt,
+    relaxation,
+    relaxation_system,
+    variational,
+)
+from oscillators.core import (
+    Event,
+    System,
+    Trajectory,
+    section,
+    simulate,
+)
+from oscillators.models import (
+    braking_zone,
+    braking_zone_turning_points,
+    coulomb,
+    coulomb_turning_points,
+    damped_pendulum,
+    duffing,
+    froude_pendulum,
+    harmonic,
+    lienard_system,
+    linear_damped,
+    pendulum,
+    point_on_curve,
+    quadratic,
+    rayleigh,
+    rotating_hoop,
+    stick_slip,
+    turbulent,
+    turbulent_turning_points,
+    van_der_pol,
+    weakly_nonlinear,
+)
+from oscillators.teaching import check, explorers
 
 __version__ = "0.1.0"
+
+__all__ = [
+    "Event",
+    "NoCycleError",
+    "System",
+    "Trajectory",
+    "analysis",
+    "asymptotics",
+    "averaging",
+    "braking_zone",
+    "braking_zone_turning_points",
+    "check",
+    "core",
+    "coulomb",
+    "coulomb_turning_points",
+    "critical_points",
+    "damped_pendulum",
+    "duffing",
+    "duffing_exact",
+    "energy_form",
+    "energy_per_turn",
+    "explorers",
+    "figures",
+    "fixed_points",
+    "froude_pendulum",
+    "harmonic",
+    "lienard_conditions",
+    "lienard_system",
+    "limit_cycle",
+    "limit_cycles",
+    "lindstedt",
+    "linear_damped",
+    "linear_damped_exact",
+    "linearise",
+    "models",
+    "pendulum",
+    "pendulum_exact",
+    "period",
+    "phase_curve",
+    "point_on_curve",
+    "quadratic",
+    "rayleigh",
+    "relaxation",
+    "relaxation_system",
+    "return_map",
+    "rotating_hoop",
+    "section",
+    "separatrices",
+    "separatrix_energy",
+    "simulate",
+    "stick_slip",
+    "stick_slip_cycle",
+    "teaching",
+    "trapping_region",
+    "turbulent",
+    "turbulent_turning_points",
+    "turning_points",
+    "van_der_pol",
+    "variational",
+    "weakly_nonlinear",
+]

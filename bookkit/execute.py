@@ -1,0 +1,112 @@
+"""Execute the book's notebooks in parallel into the cache that the HTML build reads.
+
+``make book`` first runs ``python -m bookkit.execute``: every notebook of ``_toc.yml``
+whose cached outputs are missing or out of date is executed, two at a time on this 2-core
+machine, into the jupyter-cache at ``_build/.jupyter_cache``; the Sphinx build
+(``execute_notebooks: cache``) then takes the outputs from there and executes only what is
+still missing. A notebook that fails is not cached, so the build runs it again and fails
+with its traceback.
+
+The cache is keyed on the notebooks' code. Their results also depend on the package, so the
+cache is emptied whenever the source of ``oscillators`` changed (see :func:`fresh_cache`);
+on a clean clone (CI) every notebook is executed.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> d = pathlib.Path(tempfile.mkdtemp()) / "cache"
+>>> fresh_cache(d)
+True
+>>> fresh_cache(d)
+False
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import shutil
+import sys
+import time
+
+import yaml
+
+from bookkit.package_hash import package_hash
+
+__all__ = []
+
+STAMP = "oscillators-package.sha256"
+
+
+def fresh_cache(cache: str | pathlib.Path) -> bool:
+    """Empty ``cache`` unless it was filled by the current package; True if emptied."""
+    cache = pathlib.Path(cache)
+    stamp = cache / STAMP
+    current = package_hash()
+    if stamp.exists() and stamp.read_text().strip() == current:
+        return False
+    shutil.rmtree(cache, ignore_errors=True)
+    cache.mkdir(parents=True)
+    stamp.write_text(current + "\n")
+    return True
+
+
+def toc_notebooks(root: str | pathlib.Path) -> list[pathlib.Path]:
+    """The notebooks listed in ``root/_toc.yml``, in order."""
+    root = pathlib.Path(root)
+    toc = yaml.safe_load((root / "_toc.yml").read_text())
+    found: list[pathlib.Path] = []
+
+    def walk(node: object) -> None:
+        if isinstance(node, dict):
+            for key, value in node.items():
+                if key in ("file", "root") and isinstance(value, str):
+                    path = root / f"{value}.ipynb"
+                    if path.exists():
+                        found.append(path)
+                else:
+                    walk(value)
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    walk(toc)
+    return found
+
+
+def execute(root: str | pathlib.Path = ".", *, cache: str = "_build/.jupyter_cache",
+            timeout: int = 120) -> int:
+    """Fill the cache for the book in ``root``; return the number of notebooks that failed."""
+    from jupyter_cache import get_cache
+    from jupyter_cache.executors import load_executor
+
+    root = pathlib.Path(root).resolve()
+    cache_dir = root / cache
+    if fresh_cache(cache_dir):
+        print(f"execute: package changed or no cache: emptied {cache}")
+    jc = get_cache(str(cache_dir))
+    for path in toc_notebooks(root):
+        jc.add_nb_to_project(str(path))
+    start = time.perf_counter()
+    result = load_executor("local-parallel", cache=jc).run_and_cache(
+        timeout=timeout, allow_errors=False)
+    elapsed = time.perf_counter() - start
+    print(f"execute: {len(result.succeeded)} executed, {len(result.errored)} failed, "
+          f"{len(result.excepted)} crashed, in {elapsed:.1f} s (the rest were cached)")
+    for uri in result.errored + result.excepted:
+        print(f"execute: FAILED {uri} (the build will run it again and show the error)")
+    return len(result.errored) + len(result.excepted)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point. Failures are left for the build to report."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("root", nargs="?", default=".")
+    parser.add_argument("--timeout", type=int, default=120)
+    args = parser.parse_args(argv)
+    execute(args.root, timeout=args.timeout)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,116 @@
+"""Analyses applied to systems: energy and period, exact solutions,
+fixed points and bifurcations, manifolds, limit cycles, Lienard, energy balance.
+"""
+
+from oscillators.analysis.belt_cycle import StickSlipCycle, stick_slip_cycle
+from oscillators.analysis.bifurcation import (
+    Branch,
+    EquilibriumScan,
+    LocalBifurcation,
+    classify_bifurcation,
+    critical_parameter,
+    scan_equilibria,
+)
+from oscillators.analysis.cycles import (
+    CycleScan,
+    LimitCycle,
+    NoCycleError,
+    ReturnMap,
+    limit_cycle,
+    limit_cycles,
+    return_map,
+)
+from oscillators.analysis.energy import (
+    CriticalPoint,
+    PhaseCurve,
+    critical_points,
+    energy_form,
+    phase_curve,
+    separatrix_energy,
+    turning_points,
+)
+from oscillators.analysis.energy_balance import (
+    TrappingRegion,
+    TurnEnergy,
+    energy_per_turn,
+    trapping_region,
+)
+from oscillators.analysis.exact import (
+    DuffingSolution,
+    LinearDampedSolution,
+    PendulumSolution,
+    cn_sn_dn,
+    duffing_exact,
+    linear_damped_exact,
+    pendulum_exact,
+    pendulum_period,
+)
+from oscillators.analysis.fixed_points import (
+    FixedPoint,
+    classify,
+    fixed_points,
+    jacobian_at,
+    linearise,
+)
+from oscillators.analysis.lienard import (
+    Hypothesis,
+    LienardConditions,
+    lienard_conditions,
+    parse_expression,
+)
+from oscillators.analysis.manifolds import Separatrices, separatrices
+from oscillators.analysis.period import period
+from oscillators.analysis.signal import measured_frequency
+from oscillators.analysis.sticking import stick_intervals, sticky_set
+
+__all__ = [
+    "Branch",
+    "CriticalPoint",
+    "CycleScan",
+    "DuffingSolution",
+    "EquilibriumScan",
+    "FixedPoint",
+    "Hypothesis",
+    "LienardConditions",
+    "LimitCycle",
+    "LinearDampedSolution",
+    "LocalBifurcation",
+    "NoCycleError",
+    "PendulumSolution",
+    "PhaseCurve",
+    "ReturnMap",
+    "Separatrices",
+    "StickSlipCycle",
+    "TrappingRegion",
+    "TurnEnergy",
+    "classify",
+    "classify_bifurcation",
+    "cn_sn_dn",
+    "critical_parameter",
+    "critical_points",
+    "duffing_exact",
+    "energy_form",
+    "energy_per_turn",
+    "fixed_points",
+    "jacobian_at",
+    "lienard_conditions",
+    "limit_cycle",
+    "limit_cycles",
+    "linear_damped_exact",
+    "linearise",
+    "measured_frequency",
+    "parse_expression",
+    "pendulum_exact",
+    "pendulum_period",
+    "period",
+    "phase_curve",
+    "return_map",
+    "scan_equilibria",
+    "separatrices",
+    "separatrix_energy",
+    "stick_intervals",
+    "stick_slip_cycle",
+    "sticky_set",
+    "trapping_region",
+    "turning_points",
+]

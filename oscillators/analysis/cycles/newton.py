@@ -1,0 +1,112 @@
+"""The safeguarded Newton iteration on ``P(a) = a``."""
+
+from __future__ import annotations
+
+import math
+
+from oscillators.analysis.cycles.flow import _Arc, _Flow, _lower_bound, _NoReturn
+from oscillators.analysis.cycles.results import NoCycleError
+
+__all__ = []
+
+def _newton(
+    flow: _Flow,
+    a0: float,
+    half: bool,
+    t_max: float | None,
+    xtol: float,
+    max_iter: int,
+    bracket: tuple[float, float, float, float] | None = None,
+) -> tuple[_Arc, float, int, str]:
+    """Solve ``P(a) = a`` by Newton steps: deflated and capped, or kept inside a bracket.
+
+    ``bracket = (a_lo, g_lo, a_hi, g_hi)`` with ``g = P(a) - a`` of opposite signs.
+    The evaluations after the first keep their dense output, so the last one is the
+    reported orbit (see :func:`_finish`).
+    """
+    lo = _lower_bound(flow)
+    small = 1e-7 * max(1.0, abs(a0 - lo))
+    a, good, step = a0, None, 0.0
+    prev: _Arc | None = None
+    for it in range(1, max_iter + 1):
+        try:  # the first evaluation is rarely the last: it skips the dense output
+            arc = flow.run(a, half, t_max, dense=it > 1)
+        except _NoReturn as exc:
+            if good is None or bracket is not None:
+                raise NoCycleError(f"no limit cycle near a = {a0:.6g}: {exc}") from None
+            a = good + 0.5 * (a - good)  # back off towards the last point that returned
+            continue
+        good = a
+        g, d = arc.value - a, arc.derivative - 1.0
+        if abs(d) < 1e3 * flow.rtol:
+            raise NoCycleError(
+                f"the periodic orbit through a = {a:.6g} is not isolated (multiplier within "
+                f"{abs(d):.1e} of 1): a family of closed orbits, not a limit cycle"
+            )
+        step = -g / d
+        if bracket is None and d > 0:
+            # where the map expands, Newton heads against the flow, possibly to the trivial
+            # fixed point a = lo (the equilibrium): deflate it, i.e. Newton on g / (a - lo),
+            # which has the same other roots but does not attract to lo
+            denom = d * (a - lo) - g
+            if denom != 0.0 and math.isfinite(denom):
+                step = -g * (a - lo) / denom
+        scale = max(1.0, abs(a - lo))
+        tol = max(xtol * scale, 3.0 * flow.rtol * scale / abs(d))
+        done = abs(step) <= tol
+        if bracket is not None and not done:
+            b_lo, g_lo, b_hi, g_hi = bracket
+            if (g > 0) == (g_lo > 0):
+                b_lo, g_lo = a, g
+            else:
+                b_hi, g_hi = a, g
+            bracket = (b_lo, g_lo, b_hi, g_hi)
+            done = abs(b_hi - b_lo) <= tol
+            if not done:
+                trial = a + step
+                inside = min(b_lo, b_hi) < trial < max(b_lo, b_hi)
+                a = trial if inside and abs(step) < 0.5 * abs(b_hi - b_lo) else (
+                    0.5 * (b_lo + b_hi))
+        elif not done:
+            cap = max(abs(g), 0.5 * abs(a - lo))
+            step = max(-cap, min(cap, step))
+            a = a + step
+            if a - lo <= small:
+                raise NoCycleError(
+                    f"no limit cycle near a = {a0:.6g}: the iteration ran into the equilibrium "
+                    f"(the orbits spiral inwards)"
+                )
+        if done:
+            return _finish(flow, arc, prev, step, tol, it, half, t_max)
+        prev = arc
+    raise NoCycleError(
+        f"no limit cycle near a = {a0:.6g}: not converged after {max_iter} map evaluations "
+        f"(last a = {a:.6g}, Newton step {step:.1e})"
+    )
+
+
+def _finish(
+    flow: _Flow, arc: _Arc, prev: _Arc | None, step: float, tol: float, it: int, half: bool,
+    t_max: float | None,
+) -> tuple[_Arc, float, int, str]:
+    """The converged orbit, re-evaluated at ``a + step`` when that step still matters.
+
+    The reported period belongs to the last starting point ``a``; its error is about
+    ``|dT/da| |step|``, with ``dT/da`` from the last two evaluations (large on the slow
+    branches of a relaxation cycle). One more evaluation is made when that error, or the
+    step itself, exceeds the tolerance, or when the last evaluation kept no dense output.
+    """
+    scale = max(1.0, abs(arc.a - _lower_bound(flow)))
+    slope = 0.0
+    if prev is not None and prev.a != arc.a:
+        slope = (arc.time - prev.time) / (arc.a - prev.a)
+    late = abs(slope * step) > flow.rtol * abs(arc.time) or abs(step) > 10 * flow.rtol * scale
+    if it == 1 or late:
+        try:
+            arc = flow.run(arc.a + step, half, t_max, dense=True)
+            it += 1
+        except _NoReturn:  # pragma: no cover - a point this close to the cycle returns
+            arc = flow.run(arc.a, half, t_max, dense=True)
+    residual = abs(arc.value - arc.a)
+    return arc, residual, it, (f"converged after {it} map evaluations (last Newton step "
+                               f"{abs(step):.1e}; section point good to about {tol:.0e})")

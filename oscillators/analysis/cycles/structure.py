@@ -1,0 +1,76 @@
+"""Structure of ``accel`` read off samples: odd symmetry and the Liénard form ``-f(x) v - g(x)``."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from numpy.polynomial import Polynomial
+
+from oscillators.core.system import System
+
+__all__ = []
+
+Array = np.ndarray
+
+
+def _sample_accel(system: System, x: Array, v: Array) -> Array:
+    """``accel`` on sample arrays; NaN where it cannot be evaluated (detection only)."""
+    with np.errstate(all="ignore"):
+        try:
+            return np.asarray(system.accel(x, v), dtype=float) + 0.0 * x
+        except Exception:  # a non-vectorised accel: structure detection is skipped
+            return np.full(np.shape(x), np.nan)
+
+
+def _is_odd(system: System, center: float) -> bool:
+    """True when ``accel(2c - x, -v) = -accel(x, v)`` at sample points (to rounding)."""
+    rng = np.random.default_rng(20240521)
+    x = center + rng.uniform(-3.0, 3.0, 24)
+    v = rng.uniform(-3.0, 3.0, 24)
+    a1 = _sample_accel(system, x, v)
+    a2 = _sample_accel(system, 2 * center - x, -v)
+    if not (np.all(np.isfinite(a1)) and np.all(np.isfinite(a2))):
+        return False
+    return bool(np.max(np.abs(a1 + a2)) <= 1e-12 * max(1.0, float(np.max(np.abs(a1)))))
+
+
+def _fit_polynomial(fun: Callable[[Array], Array], max_degree: int = 12) -> Polynomial | None:
+    """The polynomial equal to ``fun`` on [-6, 6] (to rounding), or None if there is none."""
+    n = 3 * max_degree + 8
+    xs = 6.0 * np.cos(np.pi * (np.arange(n) + 0.5) / n)
+    xc = np.linspace(-5.9, 5.7, 19)
+    ys, yc = fun(xs), fun(xc)
+    if not (np.all(np.isfinite(ys)) and np.all(np.isfinite(yc))):
+        return None
+    scale = max(1.0, float(np.max(np.abs(ys))))
+    for deg in range(max_degree + 1):
+        p = Polynomial.fit(xs, ys, deg).convert()
+        if max(np.max(np.abs(p(xs) - ys)), np.max(np.abs(p(xc) - yc))) <= 1e-10 * scale:
+            coef = np.where(np.abs(p.coef) < 1e-14 * scale, 0.0, p.coef)
+            return Polynomial(coef)
+    return None
+
+
+def _lienard_form(system: System) -> tuple[Polynomial, Polynomial | None] | None:
+    """``(f, g)`` when ``accel = -f(x) v - g(x)`` with polynomial ``f`` (``g`` may be None).
+
+    ``g`` is returned as a polynomial when it is one (for fast evaluation), else None.
+    """
+    rng = np.random.default_rng(7)
+    x = rng.uniform(-4.0, 4.0, 16)
+    a = [_sample_accel(system, x, np.full_like(x, s)) for s in (-1.0, 0.0, 1.0, 2.0)]
+    if not all(np.all(np.isfinite(ai)) for ai in a):
+        return None
+    scale = max(1.0, *(float(np.max(np.abs(ai))) for ai in a))
+    # affine in v: equal differences
+    d1, d2, d3 = a[1] - a[0], a[2] - a[1], a[3] - a[2]
+    if max(np.max(np.abs(d1 - d2)), np.max(np.abs(d2 - d3))) > 1e-11 * scale:
+        return None
+    f = _fit_polynomial(
+        lambda s: _sample_accel(system, s, 0.0 * s) - _sample_accel(system, s, 1.0 + 0.0 * s)
+    )
+    if f is None:
+        return None
+    g = _fit_polynomial(lambda s: -_sample_accel(system, s, 0.0 * s))
+    return f, g

@@ -1,0 +1,379 @@
+"""The energy of a conservative oscillator: turning points, phase curves, critical points.
+
+The energy may be ``v^2/2 + U(x)`` (``system.potential``) or, more generally, any first
+integral of the form ``M(x) v^2/2 + U(x)`` (a point mass on a curve, textbook Example 5.3):
+``M`` and ``U`` are read off ``system.first_integral`` as ``U(x) = E(x, 0)`` and
+``M(x) = 2 (E(x, 1) - E(x, 0))`` (:func:`energy_form`). On that form:
+
+* :func:`turning_points`: where an orbit of energy ``E`` turns, ``U(x) = E``;
+* :func:`phase_curve`: the level curve ``E(x, v) = E``, textbook Eq. (5.2);
+* :func:`critical_points` and :func:`separatrix_energy`: the extrema of ``U`` and the
+  energy of the separatrix that bounds the closed orbits around a well.
+
+Examples
+--------
+>>> import oscillators as osc
+>>> [round(x, 12) for x in turning_points(osc.harmonic(), 0.5)]
+[-1.0, 1.0]
+>>> round(separatrix_energy(osc.pendulum()), 12)
+2.0
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq, minimize_scalar
+
+from oscillators.core import validate as val
+from oscillators.core.system import System
+
+__all__ = [
+    "CriticalPoint",
+    "PhaseCurve",
+    "critical_points",
+    "energy_form",
+    "phase_curve",
+    "separatrix_energy",
+    "turning_points",
+]
+
+Array = np.ndarray
+
+Fn = Callable[[float], float]
+
+_CHUNK = 256  # samples per chunk when walking outwards from the bottom of a well
+
+_REACH = 1e6  # how far (in units of the coordinate) a well is searched for a wall
+
+
+# -- the energy ½ M(x) v² + U(x) ------------------------------------------------------------------
+def energy_form(system: System) -> tuple[Callable[[Array], Array], Callable[[Array], Array]]:
+    """The inertia ``M(x)`` and potential ``U(x)`` of an energy ``M(x) v^2/2 + U(x)``.
+
+    Parameters
+    ----------
+    system : System
+        A system with ``potential`` or a ``first_integral`` quadratic in ``v``.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> M, U = energy_form(osc.duffing(1.0))
+    >>> float(M(2.0)), float(U(2.0))
+    (1.0, 6.0)
+    """
+    val.system("system", system)
+    if system.first_integral is None:
+        if system.potential is None:
+            raise ValueError(f"system {system.name!r} has no potential or first integral")
+        pot = system.potential
+        return (lambda x: np.ones_like(np.asarray(x, float))), (lambda x: np.asarray(pot(x), float))
+    fi = system.first_integral
+
+    def u(x: Array) -> Array:
+        return np.asarray(fi(x, 0.0 * np.asarray(x, float)), float)
+
+    def m(x: Array) -> Array:
+        return 2.0 * (np.asarray(fi(x, 1.0 + 0.0 * np.asarray(x, float)), float) - u(x))
+
+    xs = np.linspace(-2.0, 2.0, 9)
+    e0, e1, e2 = u(xs), u(xs) + m(xs) / 2, np.asarray(fi(xs, 2.0 + 0 * xs), float)
+    if not np.allclose(e2 - e0, 4 * (e1 - e0), rtol=1e-8, atol=1e-12) or np.any(m(xs) <= 0):
+        raise ValueError(
+            f"system {system.name!r}: the first integral must have the form M(x) v^2/2 + U(x)"
+        )
+    return m, u
+
+
+def _dudx(system: System, mass: Callable, x: float) -> float:
+    """``U'(x) = -M(x) accel(x, 0)`` (from Lagrange's equation at rest)."""
+    return float(-mass(x) * system.accel(np.asarray(x), np.asarray(0.0)))
+
+
+def _scalar(fn: Callable) -> Fn:
+    return lambda x: float(fn(np.asarray(x, float)))
+
+
+def _conservative(system: System) -> None:
+    val.system("system", system)
+    if not system.conservative:
+        raise ValueError(f"system {system.name!r} is not conservative (system.conservative)")
+
+
+# -- walking out of a well -------------------------------------------------------------------------
+def _reach(system: System) -> float:
+    return 2 * math.pi if system.angle else _REACH
+
+
+def _samples(u: Fn, start: float, sign: int, reach: float) -> Iterator[tuple[float, float]]:
+    """``(d, U(start + sign d))`` for d = 0, then chunks of doubling length up to ``reach``."""
+    yield 0.0, u(start)
+    lo, length = 0.0, 1.0
+    while lo < reach:
+        for d in np.linspace(lo, min(lo + length, reach), _CHUNK + 1)[1:]:
+            with np.errstate(all="ignore"):
+                ud = u(start + sign * d)
+            if np.isnan(ud):
+                raise ValueError(f"the potential is not finite at x = {start + sign * d}")
+            yield float(d), ud
+        lo, length = min(lo + length, reach), 2 * length
+
+
+def _local_top(u: Fn, start: float, sign: int, window: list) -> tuple[float, float] | None:
+    """Refine a sampled local maximum of U: ``(d, U)`` at the top, or None."""
+    (d0, u0), (_, u1), (d2, u2) = window
+    if not (u1 > u0 and u1 >= u2):
+        return None
+    top = minimize_scalar(
+        lambda t: -u(start + sign * t), bounds=(d0, d2), method="bounded", options={"xatol": 1e-13}
+    )
+    return float(top.x), float(-top.fun)
+
+
+def _wall(u: Fn, energy: float, start: float, sign: int, reach: float) -> tuple[float, bool]:
+    """Distance from ``start`` (in direction ``sign``) to the first point with ``U = energy``.
+
+    Returns ``(d, at_top)``; ``at_top`` is True when that point is (numerically) a maximum of
+    ``U`` (the energy of a separatrix); ``d`` is inf if there is no wall within ``reach``.
+    A sampled local maximum is refined, so that a barrier narrower than the sampling still
+    counts as a wall.
+    """
+
+    def gap(t: float) -> float:
+        return u(start + sign * t) - energy
+
+    tol = 1e-13 * max(1.0, abs(energy))
+    window: list[tuple[float, float]] = []
+    for d, ud in _samples(u, start, sign, reach):
+        if window and not ud < energy:
+            return brentq(gap, window[-1][0], d, xtol=1e-15, rtol=1e-15), False
+        window = [*window[-2:], (d, ud)]
+        top = _local_top(u, start, sign, window) if len(window) == 3 else None
+        if top is not None and top[1] >= energy - tol:
+            if top[1] - energy <= tol:
+                return top[0], True
+            return brentq(gap, window[1][0], top[0], xtol=1e-15, rtol=1e-15), False
+    return math.inf, False
+
+
+def turning_points(system: System, energy: float, around: float = 0.0) -> tuple[float, float]:
+    """The turning points ``x_m < x_M`` of the closed orbit of energy ``energy``.
+
+    Parameters
+    ----------
+    system : System
+        A conservative system (energy ``M(x) v^2/2 + U(x)``).
+    energy : float
+        The energy of the orbit; must exceed ``U(around)``.
+    around : float
+        A point inside the potential well (usually the centre).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> xm, xM = turning_points(osc.quadratic(0.1), 0.5 + 0.1 / 3)
+    >>> round(xm, 4), round(xM, 12)
+    (-1.0718, 1.0)
+    """
+    _conservative(system)
+    energy, around = val.finite("energy", energy), val.finite("around", around)
+    mass, pot = energy_form(system)
+    u = _scalar(pot)
+    if not u(around) < energy:
+        raise ValueError(f"energy must exceed U(around) = {u(around):.12g}, got {energy!r}")
+    out = []
+    for sign in (-1, 1):
+        d, at_top = _wall(u, energy, around, sign, _reach(system))
+        if math.isinf(d):
+            raise ValueError(
+                f"energy = {energy!r} gives no closed orbit around x = {around}: "
+                f"it lies above the separatrix (the motion is unbounded or a rotation)"
+            )
+        xt = around + sign * d
+        if at_top or abs(_dudx(system, mass, xt)) <= 1e-14 * max(1.0, abs(energy)):
+            raise ValueError(
+                f"energy = {energy!r} is the separatrix energy (turning point at the saddle "
+                f"x = {xt:.12g}): the period is infinite"
+            )
+        out.append(xt)
+    return out[0], out[1]
+
+
+
+# -- phase curves and the critical energies --------------------------------------------------
+@dataclass
+class PhaseCurve:
+    """A level curve of the energy, textbook Eq. (5.2).
+
+    Attributes
+    ----------
+    x : ndarray
+        Sample points.
+    upper, lower : ndarray
+        The branches ``v = +/- sqrt(2 (E - U) / M)``; NaN where ``U(x) > E`` (a gap in a
+        plot), never inside a closed orbit.
+    energy : float
+        The energy level.
+    closed : bool
+        True for a closed orbit between the turning points ``x[0]`` and ``x[-1]``.
+    """
+
+    x: Array
+    upper: Array
+    lower: Array
+    energy: float
+    closed: bool
+
+
+def phase_curve(
+    system: System,
+    energy: float,
+    n: int = 401,
+    *,
+    xlim: tuple[float, float] | None = None,
+    around: float = 0.0,
+) -> PhaseCurve:
+    """The phase curve of energy ``energy``: upper and lower branches (textbook Eq. (5.2)).
+
+    Parameters
+    ----------
+    system : System
+        A conservative system.
+    energy : float
+        The energy level.
+    n : int
+        Number of points (>= 3).
+    xlim : pair, optional
+        Sample this x range (open curves, separatrices); by default the closed orbit around
+        ``around``, sampled densely near the turning points.
+    around : float
+        A point inside the well, for the closed orbit.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> c = phase_curve(osc.harmonic(), 0.5, n=5)
+    >>> np.round(c.x, 6) + 0.0
+    array([-1.      , -0.707107,  0.      ,  0.707107,  1.      ])
+    >>> np.round(c.upper, 6)
+    array([0.      , 0.707107, 1.      , 0.707107, 0.      ])
+    """
+    energy = val.finite("energy", energy)
+    n = val.integer("n", n, low=3)
+    mass, pot = energy_form(system)
+    if xlim is None:
+        x_m, x_M = turning_points(system, energy, around)
+        theta = np.linspace(-np.pi / 2, np.pi / 2, n)
+        x = (x_M + x_m) / 2 + (x_M - x_m) / 2 * np.sin(theta)
+        x[0], x[-1] = x_m, x_M
+        closed = True
+    else:
+        lo, hi = (val.finite("xlim", b) for b in xlim)
+        if not hi > lo:
+            raise ValueError(f"xlim must be increasing, got {xlim!r}")
+        x, closed = np.linspace(lo, hi, n), False
+    gap = energy - np.asarray(pot(x), float)
+    if closed:
+        gap = np.maximum(gap, 0.0)
+    speed = np.full_like(x, np.nan)
+    ok = gap >= 0
+    speed[ok] = np.sqrt(2 * gap[ok] / np.asarray(mass(x[ok]), float))
+    return PhaseCurve(x=x, upper=speed, lower=-speed, energy=energy, closed=closed)
+
+
+@dataclass
+class CriticalPoint:
+    """A stationary point of the potential: ``kind`` is ``"centre"`` (minimum) or ``"saddle"``."""
+
+    x: float
+    energy: float
+    kind: str
+
+
+def critical_points(
+    system: System, xlim: tuple[float, float] = (-10.0, 10.0), n: int = 4001
+) -> list[CriticalPoint]:
+    """Minima (centres) and maxima (saddles) of ``U`` in ``xlim``, sorted by ``x``.
+
+    Parameters
+    ----------
+    system : System
+        A system with a potential or a first integral ``M v^2/2 + U``.
+    xlim : pair
+        The interval searched.
+    n : int
+        Number of samples of ``U'`` used to bracket the roots (>= 3).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> [(round(p.x, 6), p.kind) for p in critical_points(osc.rotating_hoop(2.0), (-3, 3))]
+    [(-1.318116, 'centre'), (0.0, 'saddle'), (1.318116, 'centre')]
+    """
+    lo, hi = (val.finite("xlim", b) for b in xlim)
+    if not hi > lo:
+        raise ValueError(f"xlim must be increasing, got {xlim!r}")
+    n = val.integer("n", n, low=3)
+    mass, pot = energy_form(system)
+    du = lambda x: _dudx(system, mass, x)  # noqa: E731
+    xs = np.linspace(lo, hi, n)
+    ds = np.array([du(x) for x in xs])
+    roots = [x for x, d in zip(xs, ds, strict=True) if d == 0.0]
+    for i in np.nonzero(ds[:-1] * ds[1:] < 0)[0]:
+        roots.append(brentq(du, xs[i], xs[i + 1], xtol=1e-14))
+    out = []
+    for r in sorted(roots):
+        h = 1e-4 * (1 + abs(r))
+        curv = float(pot(r + h) + pot(r - h) - 2 * pot(r))
+        kind = "centre" if curv > 0 else "saddle"
+        if not out or abs(r - out[-1].x) > 1e-9 * (1 + abs(r)):
+            out.append(CriticalPoint(x=float(r), energy=float(pot(r)), kind=kind))
+    return out
+
+
+def separatrix_energy(system: System, around: float = 0.0) -> float:
+    """The lowest saddle energy that bounds the well around ``around`` (inf if none).
+
+    Orbits around the centre are closed exactly for energies below this value.
+
+    Parameters
+    ----------
+    system : System
+        A conservative system.
+    around : float
+        A point inside the well (usually the centre).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> separatrix_energy(osc.duffing(-0.25)), separatrix_energy(osc.pendulum())
+    (1.0, 2.0)
+    >>> separatrix_energy(osc.duffing(1.0))
+    inf
+    """
+    _conservative(system)
+    around = val.finite("around", around)
+    u = _scalar(energy_form(system)[1])
+    tops = []
+    for sign in (-1, 1):
+        top = _first_top(u, around, sign, _reach(system))
+        if top is not None:
+            tops.append(top)
+    return min(tops) if tops else math.inf
+
+
+def _first_top(u: Fn, start: float, sign: int, reach: float) -> float | None:
+    """Value of the first local maximum of ``U`` beyond ``start`` in direction ``sign``."""
+    window: list[tuple[float, float]] = []
+    for d, ud in _samples(u, start, sign, reach):
+        if np.isinf(ud):
+            return None
+        window = [*window[-2:], (d, ud)]
+        top = _local_top(u, start, sign, window) if len(window) == 3 else None
+        if top is not None:
+            return top[1]
+    return None

@@ -1,0 +1,159 @@
+"""The period of a closed orbit of a conservative oscillator, by quadrature.
+
+The period, textbook Eq. (5.3), is ``T = 2 * integral of sqrt(M / (2 (E - U)))`` between
+the turning points ``x_m < x_M``. Its integrand has inverse-square-root singularities at
+both ends; they are removed by splitting at the bottom of the well ``x_c`` and
+substituting ``x = x_t -/+ s^2`` on each half, which makes the integrand smooth (about
+``2 / sqrt(2 |U'(x_t)| / M)`` at ``s = 0``) before Gauss-Legendre quadrature sees it.
+
+Examples
+--------
+>>> import oscillators as osc
+>>> round(period(osc.pendulum(), amplitude=0.0), 12) == round(2 * np.pi, 12)
+True
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+from scipy.integrate import quad
+from scipy.optimize import minimize_scalar
+
+from oscillators.analysis.energy import _conservative, _scalar, energy_form, turning_points
+from oscillators.core import validate as val
+from oscillators.core.system import System
+
+__all__ = ["period"]
+
+Fn = Callable[[float], float]
+
+
+# -- the period, Eq. (5.3) ------------------------------------------------------------
+_GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(24)
+_GL_NODES, _GL_WEIGHTS = (_GL_NODES + 1) / 2, _GL_WEIGHTS / 2  # on [0, 1]
+
+
+def _half_time(system: System, mass: Callable, x_t: float, x_c: float) -> float:
+    """Time from ``x_c`` to the turning point ``x_t``, with ``x = x_t - sign s^2``.
+
+    ``E - U(x)`` is evaluated as ``s^2 * sign * integral_0^1 U'(x_t - sign s^2 w) dw``
+    (Gauss-Legendre), so that it keeps full relative accuracy next to the turning point
+    instead of being a difference of two nearly equal energies.
+    """
+    sign = 1.0 if x_t > x_c else -1.0
+
+    def integrand(s: float) -> float:
+        xi = x_t - sign * s * s * _GL_NODES
+        du = -np.asarray(mass(xi), float) * np.asarray(system.accel(xi, 0.0 * xi), float)
+        rate = sign * float(_GL_WEIGHTS @ du)  # (E - U(x)) / s^2 > 0
+        x = x_t - sign * s * s
+        return 2.0 / math.sqrt(2.0 * rate / float(mass(np.asarray(x))))
+
+    res, _ = quad(integrand, 0.0, math.sqrt(abs(x_t - x_c)), epsabs=0.0, epsrel=1e-13, limit=400)
+    return res
+
+
+def _bottom(u: Fn, x_m: float, x_M: float, around: float) -> float:
+    res = minimize_scalar(u, bounds=(x_m, x_M), method="bounded", options={"xatol": 1e-10})
+    return float(res.x) if u(res.x) <= u(around) else around
+
+
+def _small_period(system: System, mass: Callable, x_c: float) -> float:
+    """The limit amplitude -> 0: ``2 pi / sqrt(-df/dx)`` at the centre."""
+    if system.jac is not None:
+        k = -float(system.jac(np.asarray(x_c), np.asarray(0.0))[0])
+    else:
+        h = 1e-5 * (1 + abs(x_c))
+        k = -float(system.accel(np.asarray(x_c + h), 0.0) - system.accel(np.asarray(x_c - h), 0.0))
+        k /= 2 * h
+    if not k > 0:
+        raise ValueError(f"x = {x_c} is not a centre (df/dx = {-k:.6g} >= 0): no small vibrations")
+    return 2 * math.pi / math.sqrt(k)
+
+
+def period(
+    system: System,
+    amplitude: float | None = None,
+    energy: float | None = None,
+    x0: float | None = None,
+    *,
+    centre: float = 0.0,
+) -> float:
+    """Period of the closed orbit by quadrature, textbook Eq. (5.3).
+
+    Give exactly one of ``amplitude``, ``energy`` or ``x0``.
+
+    Parameters
+    ----------
+    system : System
+        A conservative system with an energy ``M(x) v^2/2 + U(x)``.
+    amplitude : float, optional
+        Release from rest at ``x = centre + amplitude`` (>= 0); 0 gives the linear period.
+        For an asymmetric potential this fixes ``x_M`` and ``x_m`` is found.
+    energy : float, optional
+        The energy of the orbit around ``centre``.
+    x0 : float, optional
+        Release from rest at ``x0`` (either side of ``centre``).
+    centre : float
+        The centre (bottom of the well) the orbit surrounds.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from scipy.special import ellipk
+    >>> t = period(osc.pendulum(), amplitude=2.0)
+    >>> bool(abs(t - 4 * ellipk(np.sin(1.0) ** 2)) < 1e-12)
+    True
+    >>> round(period(osc.quadratic(0.1), amplitude=1.0), 3)     # textbook Exercise 5.3
+    6.312
+    """
+    _conservative(system)
+    centre = val.finite("centre", centre)
+    given = [
+        k for k, g in (("amplitude", amplitude), ("energy", energy), ("x0", x0)) if g is not None
+    ]
+    if len(given) != 1:
+        raise ValueError(f"give exactly one of amplitude, energy, x0; got {given or 'none'}")
+    mass, pot = energy_form(system)
+    u = _scalar(pot)
+    if energy is not None:
+        x_m, x_M = turning_points(system, energy, around=centre)
+    else:
+        if amplitude is not None:
+            amplitude = val.nonnegative("amplitude", amplitude)
+            if amplitude == 0:
+                return _small_period(system, mass, centre)
+            release = centre + amplitude
+        else:
+            release = val.finite("x0", x0)
+            if release == centre:
+                return _small_period(system, mass, centre)
+        x_m, x_M = _release_orbit(system, u, release, centre, given[0])
+    x_c = _bottom(u, x_m, x_M, centre)
+    halves = [_half_time(system, mass, x_t, x_c) for x_t in (x_m, x_M)]
+    return 2.0 * (halves[0] + halves[1])
+
+
+def _release_orbit(
+    system: System, u: Fn, release: float, centre: float, name: str
+) -> tuple[float, float]:
+    """Turning points of the orbit released from rest at ``release``."""
+    e0 = u(release)
+    if not e0 > u(centre):
+        raise ValueError(f"{name}: U({release}) = {e0:.6g} must exceed U(centre) = {u(centre):.6g}")
+    try:
+        x_m, x_M = turning_points(system, e0, around=centre)
+    except ValueError as err:
+        raise ValueError(
+            f"{name}: release from x = {release} has no closed orbit ({err})"
+        ) from None
+    near = x_M if release > centre else x_m
+    if abs(near - release) > 1e-8 * (1 + abs(release)):
+        raise ValueError(
+            f"{name}: x = {release} lies beyond the barrier of the well around {centre} "
+            f"(the orbit of that energy turns at {near:.12g}): no closed orbit through it"
+        )
+    return (x_m, release) if release > centre else (release, x_M)

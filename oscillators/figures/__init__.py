@@ -1,0 +1,84 @@
+"""Every figure of the book: ``draw_*(...) -> Figure``, and the sketches.
+"""
+
+from oscillators.figures.asymptotic_comparison import (
+    draw_envelope_comparison,
+    draw_relaxation_comparison,
+)
+from oscillators.figures.bifurcation import draw_equilibria
+from oscillators.figures.braking_zone import braking_energy_path, draw_braking_energy
+from oscillators.figures.coulomb import draw_coulomb, draw_coulomb_energy, draw_coulomb_phase
+from oscillators.figures.damped_pendulum import draw_damped_pendulum
+from oscillators.figures.duffing import draw_duffing_comparison
+from oscillators.figures.friction_laws import draw_dissipation_function, draw_friction_force
+from oscillators.figures.hoop import draw_hoop, hoop_levels
+from oscillators.figures.limit_cycles import draw_trapping_region, draw_van_der_pol
+from oscillators.figures.portraits import (
+    FIXED_POINT_STYLE,
+    draw_cylinder_portrait,
+    draw_phase_portrait,
+    draw_potential_and_portrait,
+    level_curve,
+)
+from oscillators.figures.sketches import (
+    block,
+    draw_dry_friction,
+    draw_froude_pendulum,
+    draw_mass_spring,
+    draw_point_on_curve,
+    draw_rotating_hoop,
+    draw_stick_slip_belt,
+    ground,
+    spring,
+)
+from oscillators.figures.staircase import (
+    draw_turbulent,
+    draw_turning_point_staircase,
+    staircase_points,
+)
+from oscillators.figures.stick_slip import (
+    draw_belt_portrait,
+    draw_stick_slip,
+    draw_stick_slip_velocity,
+)
+from oscillators.figures.time_series import draw_time_series
+
+__all__ = [
+    "FIXED_POINT_STYLE",
+    "block",
+    "braking_energy_path",
+    "draw_belt_portrait",
+    "draw_braking_energy",
+    "draw_coulomb",
+    "draw_coulomb_energy",
+    "draw_coulomb_phase",
+    "draw_cylinder_portrait",
+    "draw_damped_pendulum",
+    "draw_dissipation_function",
+    "draw_dry_friction",
+    "draw_duffing_comparison",
+    "draw_envelope_comparison",
+    "draw_equilibria",
+    "draw_friction_force",
+    "draw_froude_pendulum",
+    "draw_hoop",
+    "draw_mass_spring",
+    "draw_phase_portrait",
+    "draw_point_on_curve",
+    "draw_potential_and_portrait",
+    "draw_relaxation_comparison",
+    "draw_rotating_hoop",
+    "draw_stick_slip",
+    "draw_stick_slip_belt",
+    "draw_stick_slip_velocity",
+    "draw_time_series",
+    "draw_trapping_region",
+    "draw_turbulent",
+    "draw_turning_point_staircase",
+    "draw_van_der_pol",
+    "ground",
+    "hoop_levels",
+    "level_curve",
+    "spring",
+    "staircase_points",
+]

@@ -1,0 +1,396 @@
+"""Phase portraits: in the plane, with the potential above them, and on the cylinder.
+
+Every ``draw_*`` function returns the matplotlib :class:`~matplotlib.figure.Figure`
+(it never calls ``plt.show``); pass ``ax`` to draw into existing axes. In a notebook,
+assign the result (``fig = osc.figures.draw_...(...)``) so that it is not shown twice.
+
+Examples
+--------
+>>> import matplotlib
+>>> matplotlib.use("Agg")
+>>> import oscillators as osc
+>>> fig = draw_phase_portrait(osc.damped_pendulum(0.2), xlim=(-4, 4), vlim=(-3, 3),
+...                           starts=[(-3.0, 2.5), (3.0, -2.5)], t_end=10.0)
+>>> len(fig.axes[0].lines) >= 2
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from scipy.optimize import brentq
+
+from oscillators.analysis.energy import critical_points, energy_form
+from oscillators.analysis.fixed_points import fixed_points as find_fixed_points
+from oscillators.core import validate as val
+from oscillators.core.simulate import simulate
+from oscillators.core.system import System
+from oscillators.figures._axes import axes
+
+__all__ = [
+    "FIXED_POINT_STYLE",
+    "draw_cylinder_portrait",
+    "draw_phase_portrait",
+    "draw_potential_and_portrait",
+    "level_curve",
+]
+
+Array = np.ndarray
+
+FIXED_POINT_STYLE: dict[str, dict[str, Any]] = {
+    "stable node": {"marker": "o", "color": "tab:green"},
+    "stable focus": {"marker": "o", "color": "tab:green"},
+    "centre": {"marker": "o", "color": "tab:blue"},
+    "unstable node": {"marker": "o", "color": "tab:red", "markerfacecolor": "white"},
+    "unstable focus": {"marker": "o", "color": "tab:red", "markerfacecolor": "white"},
+    "saddle": {"marker": "X", "color": "tab:red"},
+    "degenerate": {"marker": "s", "color": "tab:gray"},
+}
+
+
+def _limits(name: str, lim: Sequence[float]) -> tuple[float, float]:
+    try:
+        lo, hi = lim
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a pair (low, high), got {lim!r}") from None
+    lo, hi = val.finite(name, lo), val.finite(name, hi)
+    if not hi > lo:
+        raise ValueError(f"{name} must be increasing, got {lim!r}")
+    return lo, hi
+
+
+
+# -- pieces ---------------------------------------------------------------------------------
+def _field(ax: Axes, system: System, xlim: tuple, vlim: tuple, density: float, kind: Any) -> None:
+    if kind == "quiver":
+        x, v = np.meshgrid(np.linspace(*xlim, 21), np.linspace(*vlim, 21))
+        a = np.asarray(system.accel(x, v), float)
+        norm = np.hypot(v, a) + 1e-12
+        ax.quiver(x, v, v / norm, a / norm, color="0.6", angles="xy", pivot="mid", width=0.002)
+        return
+    x, v = np.meshgrid(np.linspace(*xlim, 101), np.linspace(*vlim, 101))
+    ax.streamplot(
+        x,
+        v,
+        v,
+        np.asarray(system.accel(x, v), float),
+        density=density,
+        color="0.75",
+        linewidth=0.6,
+        arrowsize=0.8,
+    )
+
+
+def _fixed_point_markers(ax: Axes, system: System, xlim: tuple, vlim: tuple) -> None:
+    seen = set()
+    for p in find_fixed_points(system, (xlim, vlim)):
+        style = FIXED_POINT_STYLE[p.kind]
+        label = None if p.kind in seen else p.kind
+        seen.add(p.kind)
+        ax.plot([p.x], [p.v], linestyle="none", markersize=7, zorder=5, label=label, **style)
+
+
+def _trajectories(ax: Axes, system: System, starts: Any, t_end: float, **line_kw: Any) -> None:
+    tr = simulate(system, np.atleast_2d(np.asarray(starts, float)), t_end, n_points=2001)
+    if not tr.success:
+        raise ValueError(f"starts: the integration failed ({tr.message})")
+    for x, v in zip(np.atleast_2d(tr.x), np.atleast_2d(tr.v), strict=True):
+        ax.plot(x, v, **{"color": "tab:blue", "linewidth": 1.2, **line_kw})
+
+
+def level_curve(
+    system: System, energy: float, xlim: Sequence[float], n: int = 801
+) -> tuple[Array, Array]:
+    """Points ``(x, v >= 0)`` of the energy level ``energy`` over ``xlim`` (upper branch).
+
+    The turning points (``v = 0``) are inserted exactly, so closed curves close; ``v`` is NaN
+    where ``U(x) > energy`` (gaps in a plot). The lower branch is ``-v``.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> x, v = level_curve(osc.harmonic(), 0.5, (-2, 2), n=5)
+    >>> x.tolist(), v.tolist()
+    ([-2.0, -1.0, 0.0, 1.0, 2.0], [nan, 0.0, 1.0, 0.0, nan])
+    >>> x, v = level_curve(osc.harmonic(), 0.5, (-1.5, 1.5), n=4)
+    >>> np.round(x, 6).tolist(), np.round(v, 6).tolist()
+    ([-1.5, -1.0, -0.5, 0.5, 1.0, 1.5], [nan, 0.0, 0.866025, 0.866025, 0.0, nan])
+    """
+    energy = val.finite("energy", energy)
+    lo, hi = _limits("xlim", xlim)
+    n = val.integer("n", n, low=3)
+    mass, pot = energy_form(system)
+    x = np.linspace(lo, hi, n)
+    gap = energy - np.asarray(pot(x), float)
+    turning = [
+        brentq(lambda s: energy - float(pot(s)), x[i], x[i + 1], xtol=1e-14)
+        for i in np.nonzero(gap[:-1] * gap[1:] < 0)[0]
+    ]
+    x = np.unique(np.concatenate([x, turning]))
+    gap = energy - np.asarray(pot(x), float)
+    gap[np.isin(x, turning)] = 0.0
+    v = np.full_like(x, np.nan)
+    ok = gap >= 0
+    v[ok] = np.sqrt(2 * gap[ok] / np.asarray(mass(x[ok]), float))
+    return x, v
+
+
+# -- figures --------------------------------------------------------------------------------------
+def draw_phase_portrait(
+    system: System,
+    ax: Axes | None = None,
+    *,
+    xlim: Sequence[float] = (-3.0, 3.0),
+    vlim: Sequence[float] = (-3.0, 3.0),
+    starts: Any = None,
+    t_end: float = 20.0,
+    field: bool | str = True,
+    density: float = 1.0,
+    fixed_points: bool = True,
+    energy_levels: Sequence[float] | None = None,
+    title: str | None = None,
+    **line_kw: Any,
+) -> Figure:
+    """Phase portrait: vector field, trajectories from ``starts``, fixed points by type.
+
+    Parameters
+    ----------
+    system : System
+        The oscillator.
+    ax : Axes, optional
+        Draw into this axes instead of a new figure.
+    xlim, vlim : pair
+        Plot limits.
+    starts : array of shape (n, 2), optional
+        Initial states; all trajectories come from one stacked :func:`simulate` call.
+    t_end : float
+        Integration time of the trajectories, > 0.
+    field : bool or "quiver"
+        Draw the vector field ``(v, accel)`` as streamlines (True) or arrows ("quiver").
+    density : float
+        Streamline density, > 0.
+    fixed_points : bool
+        Mark the fixed points, styled by type (:data:`FIXED_POINT_STYLE`).
+    energy_levels : sequence of float, optional
+        For systems with an energy: draw these level curves.
+    title : str, optional
+        Axes title (default: the system's equation).
+    **line_kw
+        Passed to ``plot`` for the trajectories.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import oscillators as osc
+    >>> fig = draw_phase_portrait(osc.pendulum(), xlim=(-4, 4), energy_levels=[0.5, 2.0],
+    ...                           field=False)
+    >>> fig.axes[0].get_xlabel()
+    '$\\\\varphi$'
+    """
+    val.system("system", system)
+    xlim, vlim = _limits("xlim", xlim), _limits("vlim", vlim)
+    density = val.positive("density", density)
+    fig, ax = axes(ax)
+    if field:
+        _field(ax, system, xlim, vlim, density, field)
+    if energy_levels is not None:
+        for e in energy_levels:
+            x, v = level_curve(system, e, xlim)
+            ax.plot(
+                np.concatenate([x, [np.nan], x]),
+                np.concatenate([v, [np.nan], -v]),
+                color="k",
+                linewidth=1.0,
+            )
+    if starts is not None:
+        _trajectories(ax, system, starts, val.positive("t_end", t_end), **line_kw)
+    if fixed_points:
+        _fixed_point_markers(ax, system, xlim, vlim)
+    _decorate(ax, system, xlim, vlim, title)
+    return fig
+
+
+def _decorate(ax: Axes, system: System, xlim: tuple, vlim: tuple, title: str | None) -> None:
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*vlim)
+    ax.set_xlabel(f"${system.coordinate}$")
+    ax.set_ylabel(rf"$\dot{{{system.coordinate}}}$")
+    if title is None and system.equation:
+        title = f"${system.equation}$"
+    if title:
+        ax.set_title(title, fontsize="medium")
+
+
+def draw_potential_and_portrait(
+    system: System,
+    energies: Sequence[float],
+    xlim: Sequence[float],
+    *,
+    vlim: Sequence[float] | None = None,
+    labels: Sequence[str] | None = None,
+    n: int = 801,
+    figsize: tuple[float, float] = (6.0, 7.0),
+) -> Figure:
+    """Potential with energy levels on top, the phase curves of those levels below.
+
+    The layout of textbook Fig. 5.3: both panels share the x axis, so that each crossing of
+    an energy line with ``U(x)`` sits above a turning point of its phase curve. Centres and
+    saddles of ``U`` are marked in both panels.
+
+    Parameters
+    ----------
+    system : System
+        A system with a potential (or a first integral ``M v^2/2 + U``).
+    energies : sequence of float
+        The energy levels (e.g. two closed orbits, the separatrix, an open curve).
+    xlim : pair
+        The x range.
+    vlim : pair, optional
+        The velocity range of the lower panel (default: fitted to the curves).
+    labels : sequence of str, optional
+        Labels of the levels (default "1", "2", ...).
+    n : int
+        Sample points per curve.
+    figsize : pair
+        Figure size in inches.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import oscillators as osc
+    >>> fig = draw_potential_and_portrait(osc.quadratic(0.3), [0.2, 0.6, 1.23457, 1.6], (-5, 2.5))
+    >>> len(fig.axes), fig.axes[0].get_shared_x_axes().joined(fig.axes[0], fig.axes[1])
+    (2, True)
+    """
+    val.system("system", system)
+    xlim = _limits("xlim", xlim)
+    energies = [val.finite("energies", e) for e in energies]
+    labels = [str(k + 1) for k in range(len(energies))] if labels is None else list(labels)
+    if len(labels) != len(energies):
+        raise ValueError(f"labels must match energies in length, got {len(labels)} labels")
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=figsize)
+    _, pot = energy_form(system)
+    x = np.linspace(*xlim, n)
+    top.plot(x, pot(x), color="k")
+    speeds = []
+    for e, lab in zip(energies, labels, strict=True):
+        top.axhline(e, color="tab:blue", linewidth=0.8, linestyle="--")
+        top.annotate(lab, (xlim[1], e), xytext=(3, 0), textcoords="offset points", va="center")
+        xc, v = level_curve(system, e, xlim, n)
+        bottom.plot(
+            np.concatenate([xc, [np.nan], xc]), np.concatenate([v, [np.nan], -v]), color="tab:blue"
+        )
+        speeds.append(np.nanmax(v) if np.any(np.isfinite(v)) else 0.0)
+    _mark_critical(top, bottom, system, xlim)
+    top.set_ylabel(f"$U({system.coordinate})$")
+    bottom.set_xlabel(f"${system.coordinate}$")
+    bottom.set_ylabel(rf"$\dot{{{system.coordinate}}}$")
+    vmax = 1.1 * max(max(speeds, default=1.0), 1e-3)
+    bottom.set_ylim(*(_limits("vlim", vlim) if vlim is not None else (-vmax, vmax)))
+    bottom.set_xlim(*xlim)
+    return fig
+
+
+def _mark_critical(top: Axes, bottom: Axes, system: System, xlim: tuple) -> None:
+    for p in critical_points(system, xlim):
+        letter, style = ("C", "o") if p.kind == "centre" else ("S", "X")
+        top.plot([p.x], [p.energy], style, color="tab:red")
+        bottom.plot([p.x], [0.0], style, color="tab:red")
+        bottom.annotate(letter, (p.x, 0.0), xytext=(4, 4), textcoords="offset points")
+
+
+def _wrap(phi: Array, v: Array) -> tuple[Array, Array]:
+    """Wrap ``phi`` to [-pi, pi), with NaN breaks where the curve jumps across the seam."""
+    w = (phi + np.pi) % (2 * np.pi) - np.pi
+    jumps = np.nonzero(np.abs(np.diff(w)) > np.pi)[0] + 1
+    return np.insert(w, jumps, np.nan), np.insert(v, jumps, np.nan)
+
+
+def draw_cylinder_portrait(
+    system: System,
+    starts: Any,
+    t_end: float = 20.0,
+    *,
+    vlim: Sequence[float] = (-3.0, 3.0),
+    three_d: bool = False,
+    ax: Axes | None = None,
+    **line_kw: Any,
+) -> Figure:
+    """Trajectories of an angle system wrapped onto the cylinder ``phi in [-pi, pi)``.
+
+    Parameters
+    ----------
+    system : System
+        An oscillator whose coordinate is an angle (``system.angle``), e.g. the pendulum.
+    starts : array of shape (n, 2)
+        Initial states ``(phi0, phi'0)``.
+    t_end : float
+        Integration time, > 0.
+    vlim : pair
+        Range of the angular velocity.
+    three_d : bool
+        Draw on a 3-D cylinder surface ``(cos phi, sin phi, phi')`` instead of the strip.
+    ax : Axes, optional
+        Draw into this axes (a 3-D axes when ``three_d``).
+    **line_kw
+        Passed to ``plot``.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import oscillators as osc
+    >>> fig = draw_cylinder_portrait(osc.damped_pendulum(0.1), [(0.0, 2.5), (0.0, -2.5)], 30.0)
+    >>> [float(b) for b in fig.axes[0].get_xlim()]
+    [-3.141592653589793, 3.141592653589793]
+    """
+    val.system("system", system)
+    if not system.angle:
+        raise ValueError(f"system must have an angle coordinate (system.angle), got {system!r}")
+    vlim = _limits("vlim", vlim)
+    tr = simulate(
+        system,
+        np.atleast_2d(np.asarray(starts, float)),
+        val.positive("t_end", t_end),
+        n_points=4001,
+    )
+    if not tr.success:
+        raise ValueError(f"starts: the integration failed ({tr.message})")
+    curves = [_wrap(p, v) for p, v in zip(tr.x, tr.v, strict=True)]
+    style = {"color": "tab:blue", "linewidth": 1.0, **line_kw}
+    if three_d:
+        return _cylinder_3d(curves, vlim, ax, style)
+    fig, ax = axes(ax)
+    for p, v in curves:
+        ax.plot(p, v, **style)
+    _fixed_point_markers(ax, system, (-np.pi, np.pi - 1e-9), vlim)
+    ax.set_xlim(-np.pi, np.pi)
+    ax.set_ylim(*vlim)
+    ax.set_xticks(
+        [-np.pi, -np.pi / 2, 0, np.pi / 2, np.pi],
+        [r"$-\pi$", r"$-\pi/2$", "0", r"$\pi/2$", r"$\pi$"],
+    )
+    ax.set_xlabel(f"${system.coordinate}$")
+    ax.set_ylabel(rf"$\dot{{{system.coordinate}}}$")
+    return fig
+
+
+def _cylinder_3d(curves: list, vlim: tuple, ax: Axes | None, style: dict) -> Figure:
+    if ax is None:
+        fig = plt.figure(figsize=(6.0, 6.0))
+        ax = fig.add_subplot(projection="3d")
+    fig = ax.figure
+    phi, w = np.meshgrid(np.linspace(-np.pi, np.pi, 61), np.linspace(*vlim, 11))
+    ax.plot_surface(np.cos(phi), np.sin(phi), w, color="0.9", alpha=0.3, linewidth=0)
+    for p, v in curves:
+        ax.plot(np.cos(p), np.sin(p), v, **style)
+    ax.set_zlabel("angular velocity")
+    return fig

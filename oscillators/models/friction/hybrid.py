@@ -1,0 +1,423 @@
+"""The event-driven engine of the friction oscillators: modes switched at events.
+
+A :class:`_Hybrid` system is a set of modes, each with a smooth law of motion, and events
+that switch between them. Every slip mode is integrated by ``solve_ivp`` (DOP853) up to its
+switching event; sticking is a mode of its own whose motion is known exactly and whose end
+a subclass gives in closed form. Subclasses define the modes; this module does the rest:
+the switching, the user events, the dense output and the :class:`Trajectory`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from oscillators.core import validate as val
+from oscillators.core.events import Event, as_events
+from oscillators.core.system import System, Trajectory
+
+__all__ = []
+
+Array = np.ndarray
+
+Rhs = Callable[[float, Array], list[float]]
+
+
+#: Relative tolerance for a turning point on the edge of a sticky zone (integration error).
+_EDGE = 1e-9
+
+
+#: A switch out of a mode: (label, g(x, v), direction); the mode ends where g crosses 0
+#: in that direction. (Events that a caller asks for along the trajectory are
+#: :class:`~oscillators.core.events.Event`.)
+ModeSwitch = tuple[str, Callable[[float, float], float], float]
+
+
+@dataclass
+class _Segment:
+    """One mode on ``[t0, t1]``: dense output of a slip, or the exact motion of a stick."""
+
+    mode: str
+    t0: float
+    t1: float
+    sol: Any = None
+    x0: float = 0.0
+    v: float = 0.0
+    steps: Array | None = None
+
+    def __call__(self, t: Array) -> Array:
+        if self.sol is None:
+            return np.vstack([self.x0 + self.v * (t - self.t0), np.full_like(t, self.v)])
+        return self.sol(t)
+
+
+class _PiecewiseSol:
+    """Dense output of a hybrid trajectory: ``sol(t)`` gives the state(s) ``(x, v)``."""
+
+    def __init__(self, segments: list[_Segment]) -> None:
+        self.segments = segments
+        self.starts = np.array([s.t0 for s in segments])
+
+    def __call__(self, t: Array | float) -> Array:
+        t = np.asarray(t, dtype=float)
+        flat = t.ravel()
+        idx = np.clip(np.searchsorted(self.starts, flat, side="right") - 1, 0,
+                      len(self.segments) - 1)
+        out = np.empty((2, flat.size))
+        for k in np.unique(idx):
+            m = idx == k
+            out[:, m] = self.segments[k](flat[m])
+        return out.reshape((2, *t.shape))
+
+
+@dataclass
+class _Run:
+    segments: list[_Segment]
+    switches: list[tuple[float, str, str, float, float]]
+    turning: list[tuple[float, float, float]]
+    success: bool
+    message: str
+    nfev: int
+    t_end: float
+    sticks_forever: bool = False
+    user: dict[str, list[tuple[float, float, float]]] = field(default_factory=dict)
+
+
+class _Stop(Exception):
+    """A terminal user event: the run ends at ``t``."""
+
+    def __init__(self, t: float, message: str) -> None:
+        super().__init__(message)
+        self.t, self.message = t, message
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class _Hybrid(System):
+    """A non-smooth oscillator integrated mode by mode (subclasses define the modes)."""
+
+    smooth: ClassVar[bool] = False
+    stick_mode: ClassVar[str] = "stick"
+
+    # -- what a subclass defines -------------------------------------------------------------
+    def _initial_mode(self, x: float, v: float) -> str:
+        raise NotImplementedError
+
+    def _rhs(self, mode: str) -> Rhs:
+        raise NotImplementedError
+
+    def _events(self, mode: str) -> list[ModeSwitch]:
+        raise NotImplementedError
+
+    def _transition(self, mode: str, label: str, x: float, v: float) -> tuple[str, float, float]:
+        raise NotImplementedError
+
+    def _stick_velocity(self) -> float:
+        return 0.0
+
+    def _stick_exit(self, x: float) -> tuple[float, str, float, float] | None:
+        """``(duration, next mode, x, v)`` at the end of a stick, or None (sticks forever)."""
+        return None
+
+    def _forever_message(self) -> str:
+        return "came to rest in the sticky zone"
+
+    # -- the engine ----------------------------------------------------------------------------
+    def _run(
+        self,
+        y0: Sequence[float],
+        t_end: float,
+        *,
+        t_start: float = 0.0,
+        rtol: float = 1e-11,
+        atol: float = 1e-13,
+        max_step: float = math.inf,
+        max_switches: int = 100_000,
+        stop: Callable[[tuple[float, str, str, float, float]], bool] | None = None,
+        mode: str | None = None,
+        user_events: Sequence[Event] = (),
+    ) -> _Run:
+        x, v = float(y0[0]), float(y0[1])
+        mode = self._initial_mode(x, v) if mode is None else mode
+        run = _Run([], [], [], True, f"reached t_end = {t_end:g}", 0, t_start,
+                   user={e.name: [] for e in user_events})
+        t = t_start
+        try:
+            while t < t_end:
+                if len(run.switches) >= max_switches:
+                    run.success = False
+                    run.message = (f"stopped after {max_switches} mode switches (max_switches) "
+                                   f"at t = {t:g}")
+                    break
+                if mode == self.stick_mode:
+                    nxt = self._stick_phase(run, t, x, t_end, user_events)
+                else:
+                    nxt = self._slip_phase(run, mode, t, x, v, t_end, rtol, atol, max_step,
+                                           user_events)
+                if nxt is None:
+                    break
+                run.switches.append(nxt)
+                self._junction_events(run, nxt, user_events)
+                t, _, mode, x, v = nxt
+                if stop is not None and stop(nxt):
+                    break
+        except _Stop as hit:
+            run.message = hit.message
+            seg = run.segments[-1]
+            seg.t1 = hit.t
+            if seg.steps is not None:
+                seg.steps = np.append(seg.steps[seg.steps < hit.t], hit.t)
+            run.turning = [p for p in run.turning if p[0] <= hit.t]
+        run.t_end = max(t, run.segments[-1].t1) if run.segments else t
+        return run
+
+    def _stick_phase(
+        self, run: _Run, t: float, x: float, t_end: float, user_events: Sequence[Event]
+    ) -> tuple[float, str, str, float, float] | None:
+        """Stick from ``(t, x)``; returns the switch ``(t, old, new, x, v)`` or None."""
+        vs = self._stick_velocity()
+        exit_ = self._stick_exit(x)
+        if exit_ is not None and exit_[0] == 0.0:  # leaves at once (e.g. stuck exactly at C)
+            return t, self.stick_mode, exit_[1], exit_[2], exit_[3]
+        t1 = t_end if exit_ is None else min(t_end, t + exit_[0])
+        seg = _Segment(self.stick_mode, t, t1, x0=x, v=vs)
+        run.segments.append(seg)
+        self._user_roots_stick(run, seg, user_events)
+        if exit_ is None:
+            run.sticks_forever, run.message = True, self._forever_message()
+            return None
+        if t + exit_[0] >= t_end:
+            return None
+        return t + exit_[0], self.stick_mode, exit_[1], exit_[2], exit_[3]
+
+    def _slip_phase(
+        self, run: _Run, mode: str, t: float, x: float, v: float, t_end: float, rtol: float,
+        atol: float, max_step: float, user_events: Sequence[Event],
+    ) -> tuple[float, str, str, float, float] | None:
+        """One slip mode up to its switching event; returns the switch or None."""
+        events = self._events(mode)
+        funcs: list[Callable[[float, Array], float]] = []
+        for _label, g, direction in events:
+
+            def ev(tt: float, y: Array, g: Callable[[float, float], float] = g) -> float:
+                return g(y[0], y[1])
+
+            ev.terminal, ev.direction = True, direction  # type: ignore[attr-defined]
+            funcs.append(ev)
+
+        def turn(tt: float, y: Array) -> float:
+            return y[1]
+
+        funcs.append(turn)
+        for ue in user_events:
+
+            def uev(tt: float, y: Array, fn: Callable[..., float] = ue.fn) -> float:
+                return float(fn(tt, y[0], y[1]))
+
+            uev.direction = ue.direction  # type: ignore[attr-defined]
+            funcs.append(uev)
+        sol = solve_ivp(self._rhs(mode), (t, t_end), [x, v], method="DOP853", rtol=rtol,
+                        atol=atol, max_step=max_step, events=funcs, dense_output=True)
+        run.nfev += sol.nfev
+        if sol.status == -1:
+            run.success, run.message = False, f"integration failed in mode {mode!r}: {sol.message}"
+            return None
+        t1 = float(sol.t[-1])
+        run.segments.append(_Segment(mode, t, t1, sol=sol.sol, steps=sol.t))
+        eps = 1e-12 * (1.0 + abs(t))
+        n_own = len(events)
+        run.turning += [(float(te), float(ye[0]), 0.0) for te, ye in
+                        zip(sol.t_events[n_own], sol.y_events[n_own], strict=True) if te > t + eps]
+        for k, ue in enumerate(user_events):
+            hits = [(float(te), float(ye[0]), float(ye[1])) for te, ye in
+                    zip(sol.t_events[n_own + 1 + k], sol.y_events[n_own + 1 + k], strict=True)
+                    if te > t + eps]
+            self._record(run, ue, hits)
+        if sol.status != 1:
+            return None
+        fired = [i for i in range(n_own) if sol.t_events[i].size]
+        k = min(fired, key=lambda i: abs(sol.t_events[i][-1] - t1))
+        label = events[k][0]
+        xe, ve = (float(c) for c in sol.y_events[k][-1])
+        new, xe, ve = self._transition(mode, label, xe, ve)
+        if label == "turn" and not (run.turning and abs(run.turning[-1][0] - t1) <= eps):
+            run.turning.append((t1, xe, 0.0))
+        return t1, mode, new, xe, ve
+
+    def _user_roots_stick(self, run: _Run, seg: _Segment, user_events: Sequence[Event]
+                          ) -> None:
+        if not user_events or not seg.t1 > seg.t0:
+            return
+        ts = np.linspace(seg.t0, seg.t1, 129)
+        eps = 1e-12 * (1.0 + abs(seg.t0))
+        for ue in user_events:
+
+            def h(tt: float, ue: Event = ue) -> float:
+                x, v = seg(np.array([tt]))[:, 0]
+                return float(ue.fn(tt, x, v))
+
+            vals = np.array([h(tt) for tt in ts])
+            hits = []
+            for a, b, ga, gb in zip(ts[:-1], ts[1:], vals[:-1], vals[1:], strict=True):
+                up, down = ga < 0 <= gb, ga > 0 >= gb
+                if (up and ue.direction >= 0) or (down and ue.direction <= 0):
+                    te = b if gb == 0 else brentq(h, a, b, xtol=1e-14)
+                    if te > seg.t0 + eps:
+                        x, v = seg(np.array([te]))[:, 0]
+                        hits.append((float(te), float(x), float(v)))
+            self._record(run, ue, hits)
+
+    def _junction_events(self, run: _Run, switch: tuple[float, str, str, float, float],
+                         user_events: Sequence[Event]) -> None:
+        """Events whose zero falls exactly on a mode switch (e.g. ``v = 0`` for Coulomb).
+
+        The sign just before comes from the finished segment, the sign just after from a
+        short step of the next mode's law of motion.
+        """
+        if not user_events:
+            return
+        t1, _, new, x1, v1 = switch
+        h = 1e-8 * (1.0 + abs(t1))
+        before = run.segments[-1](np.array([t1 - h]))[:, 0]
+        if new == self.stick_mode:
+            vs = self._stick_velocity()
+            after = (x1 + h * vs, vs)
+        else:
+            dx, dv = self._rhs(new)(t1, np.array([x1, v1]))
+            after = (x1 + h * dx, v1 + h * dv)
+        for ue in user_events:
+            if run.user[ue.name] and abs(run.user[ue.name][-1][0] - t1) <= 10 * h:
+                continue
+            ga, gb = float(ue.fn(t1 - h, *before)), float(ue.fn(t1 + h, *after))
+            up, down = ga < 0 < gb, ga > 0 > gb
+            if (up and ue.direction >= 0) or (down and ue.direction <= 0):
+                self._record(run, ue, [(t1, x1, v1)])
+
+    @staticmethod
+    def _record(run: _Run, ue: Event, hits: list[tuple[float, float, float]]) -> None:
+        for hit in hits:
+            run.user[ue.name].append(hit)
+            if ue.terminal and len(run.user[ue.name]) >= ue.terminal:
+                raise _Stop(hit[0], f"terminal event {ue.name!r} at t = {hit[0]:g}")
+
+    def integrate(
+        self,
+        y0: Sequence[float],
+        t_end: float,
+        *,
+        rtol: float = 1e-11,
+        atol: float = 1e-13,
+        n_points: int = 2001,
+        t_eval: Sequence[float] | None = None,
+        t_start: float = 0.0,
+        max_step: float = math.inf,
+        events: Any = None,
+        dense: bool = True,
+        max_switches: int = 100_000,
+    ) -> Trajectory:
+        """Event-driven integration from ``y0 = (x0, v0)`` over ``[t_start, t_end]``.
+
+        Parameters
+        ----------
+        y0 : (float, float)
+            Initial state (one point; ensembles go through :func:`oscillators.simulate`).
+        t_end : float
+            Final time, > ``t_start``.
+        rtol, atol : float
+            Tolerances of DOP853 inside each slip mode.
+        n_points : int
+            Uniform samples added to the solver's steps (ignored when ``t_eval`` is given).
+        t_eval : array_like, optional
+            Exactly the sample times to return.
+        t_start : float
+            Initial time.
+        max_step : float
+            Largest step inside a slip mode.
+        events : Event, callable ``fn(t, x, v)`` or a list of them, optional
+            Extra events to locate (attributes ``name``, ``direction``, ``terminal`` as in
+            :class:`oscillators.core.events.Event`), reported under their names.
+        dense : bool
+            Accepted for :func:`oscillators.simulate`; the dense output ``sol`` is always
+            kept (it is exact in the sticking modes).
+        max_switches : int
+            Safety stop against runaway switching (never reached by these models).
+
+        Returns
+        -------
+        Trajectory
+            With ``modes`` (the mode of each sample), ``events["turning"]`` (times where a
+            slip reaches ``v = 0``, including a final one where the mass comes to rest;
+            states in ``event_states``), ``events["switch"]`` (mode switches) and the extra
+            events (an extra event named ``"turning"``, as :func:`oscillators.simulate`
+            passes it, replaces the built-in one and counts sign changes of ``v`` only).
+        """
+        y0 = val.state("y0", y0)
+        if y0.ndim != 1:
+            raise ValueError("y0 must be one state (x0, v0): hybrid systems are integrated one "
+                             "initial condition at a time")
+        t_start = val.finite("t_start", t_start)
+        t_end = val.finite("t_end", t_end)
+        if not t_end > t_start:
+            raise ValueError(f"t_end must be > t_start = {t_start:g}, got {t_end!r}")
+        rtol = val.in_range("rtol", rtol, 1e-13, 1e-3)
+        atol = val.positive("atol", atol)
+        max_step = math.inf if max_step == math.inf else val.positive("max_step", max_step)
+        n_points = val.integer("n_points", n_points, 2)
+        max_switches = val.integer("max_switches", max_switches, 1)
+        if not isinstance(dense, bool):
+            raise ValueError(f"dense must be True or False, got {dense!r}")
+        if isinstance(events, str) or (isinstance(events, (list, tuple))
+                                        and any(isinstance(e, str) for e in events)):
+            raise ValueError("events must be Event objects or callables fn(t, x, v) (named "
+                             f"events are resolved by oscillators.simulate), got {events!r}")
+        user = as_events(events)
+        run = self._run(y0, t_end, t_start=t_start, rtol=rtol, atol=atol, max_step=max_step,
+                        max_switches=max_switches, user_events=user)
+        return self._trajectory(run, n_points, t_eval, t_start, t_end)
+
+    def _trajectory(
+        self, run: _Run, n_points: int, t_eval: Sequence[float] | None, t_start: float = 0.0,
+        t_end: float | None = None,
+    ) -> Trajectory:
+        segs = run.segments
+        sol = _PiecewiseSol(segs)
+        if t_eval is not None:
+            t = np.asarray(t_eval, dtype=float)
+            if t.ndim != 1 or not np.all(np.isfinite(t)):
+                raise ValueError("t_eval must be a 1-d array of finite times")
+            hi = run.t_end if t_end is None else t_end
+            if t.size and (t.min() < t_start or t.max() > hi + 1e-12 * (1 + abs(hi))):
+                raise ValueError(f"t_eval must lie in [{t_start:g}, {hi:g}]")
+            t = t[t <= run.t_end]  # a terminal event may have ended the run earlier
+        else:
+            parts = [np.linspace(t_start, run.t_end, n_points)]
+            for s in segs:
+                parts.append(s.steps if s.steps is not None else np.array([s.t0, s.t1]))
+            t = np.unique(np.concatenate(parts))
+            t = t[t <= run.t_end]
+        xv = sol(t)
+        starts = np.array([s.t0 for s in segs])
+        idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(segs) - 1)
+        modes = np.array([segs[i].mode for i in idx], dtype=object)
+        sw, tp = run.switches, run.turning
+        events = {"turning": np.array([p[0] for p in tp]),
+                  "switch": np.array([s[0] for s in sw])}
+        states = {"turning": np.array([[p[1], p[2]] for p in tp]).reshape(-1, 2),
+                  "switch": np.array([[s[3], s[4]] for s in sw]).reshape(-1, 2)}
+        for name, hits in run.user.items():
+            events[name] = np.array([h[0] for h in hits])
+            states[name] = np.array([[h[1], h[2]] for h in hits]).reshape(-1, 2)
+        return Trajectory(
+            t=t, x=xv[0], v=xv[1], system=self, success=run.success, message=run.message,
+            method="event-driven (DOP853 per mode, exact sticking)", nfev=run.nfev,
+            events=events, event_states=states, sol=sol, modes=modes,
+        )
+
+
+def _zeros_like(x: Any, v: Any) -> Array:
+    return np.zeros(np.broadcast(np.asarray(x), np.asarray(v)).shape)

@@ -1,0 +1,211 @@
+"""Self-excited oscillators as systems: van der Pol, Rayleigh, Lienard, weakly nonlinear.
+
+Every factory returns the textbook's dimensionless form ``x'' = accel(x, v)`` with a
+vectorised ``accel``, its analytic Jacobian, the potential or first integral where one
+exists, the equation in LaTeX and a stiffness hint for :func:`oscillators.simulate`.
+Parameters are validated: a bad value raises ``ValueError`` naming the parameter and its
+admissible range.
+
+Examples
+--------
+>>> s = van_der_pol(0.1)
+>>> round(float(s.accel(2.0, 1.0)), 12)
+-2.3
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from oscillators.core import validate as val
+from oscillators.core.system import System
+from oscillators.models._terms import _function_of_x, _lambdify, _latex, _sym, _zeros
+
+__all__ = ["WeaklyNonlinear", "lienard_system", "rayleigh", "van_der_pol", "weakly_nonlinear"]
+
+Array = np.ndarray
+
+
+# -- self-excited and general oscillators --------------------------------------------------
+def van_der_pol(mu: float) -> System:
+    """Van der Pol's oscillator ``x'' + x + mu (x^2 - 1) x' = 0`` (textbook Eq. (5.20)).
+
+    Parameters
+    ----------
+    mu : float
+        Strength of the nonlinear damping, >= 0. The stiffness hint is ``max(1, mu)``.
+
+    Examples
+    --------
+    >>> s = van_der_pol(10.0)
+    >>> float(s.accel(0.0, 1.0)), s.stiffness
+    (10.0, 10.0)
+    """
+    mu = val.nonnegative("mu", mu)
+
+    def accel(x: Array, v: Array) -> Array:
+        x, v = np.asarray(x, float), np.asarray(v, float)
+        return -x - mu * (x * x - 1.0) * v
+
+    def jac(x: Array, v: Array) -> tuple[Array, Array]:
+        x, v = np.asarray(x, float), np.asarray(v, float)
+        return -1.0 - 2.0 * mu * x * v, -mu * (x * x - 1.0) + _zeros(x, v)
+
+    return System(
+        "van der Pol",
+        accel,
+        params={"mu": mu},
+        jac=jac,
+        potential=lambda x: 0.5 * np.asarray(x, float) ** 2,
+        conservative=mu == 0,
+        stiffness=max(1.0, mu),
+        equation=rf"\ddot x + x + {mu:g}\,(x^2 - 1)\dot x = 0",
+    )
+
+
+def rayleigh(eps: float) -> System:
+    """Rayleigh's oscillator ``x'' + x - eps (1 - x'^2/3) x' = 0`` (textbook Exercise 5.9).
+
+    Parameters
+    ----------
+    eps : float
+        Strength of the self-excitation, >= 0.
+
+    Examples
+    --------
+    >>> round(float(rayleigh(0.1).accel(0.0, 1.0)), 12)
+    0.066666666667
+    """
+    eps = val.nonnegative("eps", eps)
+
+    def accel(x: Array, v: Array) -> Array:
+        x, v = np.asarray(x, float), np.asarray(v, float)
+        return -x + eps * (1.0 - v * v / 3.0) * v
+
+    return System(
+        "Rayleigh",
+        accel,
+        params={"eps": eps},
+        jac=lambda x, v: (
+            -1.0 + _zeros(x, v),
+            eps * (1.0 - np.asarray(v, float) ** 2) + _zeros(x, v),
+        ),
+        potential=lambda x: 0.5 * np.asarray(x, float) ** 2,
+        conservative=eps == 0,
+        stiffness=max(1.0, eps),
+        equation=rf"\ddot x + x - {eps:g}\,(1 - \dot x^2/3)\dot x = 0",
+    )
+
+
+def lienard_system(f: Any, g: Any, *, stiffness: float = 1.0) -> System:
+    """A Liénard system ``x'' + f(x) x' + g(x) = 0``.
+
+    Parameters
+    ----------
+    f, g : sympy expressions in ``x``, or callables of ``x``
+        Damping coefficient and restoring force. With sympy expressions the Jacobian is
+        analytic; with callables it is left to finite differences (``jac`` is None).
+    stiffness : float
+        Stiffness hint for :func:`oscillators.simulate`, >= 1.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> s = lienard_system(2 * (x**2 - 1), x)     # van der Pol with mu = 2
+    >>> float(s.accel(0.0, 1.0)), [float(d) for d in s.jac(1.0, 0.5)]
+    (2.0, [-3.0, 0.0])
+    """
+    stiffness = val.in_range("stiffness", stiffness, 1.0)
+    (f0, f1), fexpr = _function_of_x(f, "f", 1)
+    (g0, g1), gexpr = _function_of_x(g, "g", 1)
+
+    def accel(x: Array, v: Array) -> Array:
+        return -np.asarray(f0(x), float) * np.asarray(v, float) - g0(x) + _zeros(x, v)
+
+    jac = None
+    if f1 is not None and g1 is not None:
+
+        def jac(x: Array, v: Array) -> tuple[Array, Array]:
+            v = np.asarray(v, float)
+            return -f1(x) * v - g1(x) + _zeros(x, v), -f0(x) + _zeros(x, v)
+
+    potential = None
+    if gexpr is not None:
+        xs = next((s for s in gexpr.free_symbols if s.name == "x"), sp.Symbol("x"))
+        potential = _lambdify(sp.integrate(gexpr, (xs, 0, xs)), ("x",))
+    eq = rf"\ddot x + \left({_latex(fexpr, 'f(x)')}\right)\dot x + {_latex(gexpr, 'g(x)')} = 0"
+    return System(
+        "Liénard", accel, params={}, jac=jac, potential=potential, stiffness=stiffness, equation=eq
+    )
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class WeaklyNonlinear(System):
+    """``x'' + x = eps f(x, v)`` (textbook Eq. (5.27)); see :func:`weakly_nonlinear`.
+
+    Extra attributes: ``f`` (the vectorised callable ``f(x, v)``) and ``f_expr`` (the sympy
+    expression in the symbols ``x``, ``v``, or None when ``f`` was given as a callable).
+    """
+
+    f: Callable[[Array, Array], Array] | None = None
+    f_expr: Any = None
+
+
+def weakly_nonlinear(f: Any, eps: float) -> WeaklyNonlinear:
+    """The weakly nonlinear oscillator ``x'' + x = eps f(x, v)`` (textbook Eq. (5.27)).
+
+    Parameters
+    ----------
+    f : sympy expression in the symbols ``x`` and ``v``, or callable ``f(x, v)``
+        The perturbing force; a callable should be vectorised over numpy arrays.
+    eps : float
+        The small parameter, any finite real (0 gives the harmonic oscillator).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, v = sp.symbols("x v")
+    >>> s = weakly_nonlinear(sp.sin(v), 0.1)         # textbook Exercise 5.8
+    >>> s.f_expr, round(float(s.accel(0.0, np.pi / 2)), 12)
+    (sin(v), 0.1)
+    """
+    eps = val.finite("eps", eps)
+    if isinstance(f, (sp.Basic, int, float)):
+        expr = _sym(sp.sympify(f), "f", ("x", "v"))
+        # real symbols for the numerics, so that e.g. d|x|/dx = sign(x) becomes numpy code;
+        # f_expr keeps the caller's symbols
+        real = expr.subs({s: sp.Symbol(s.name, real=True) for s in expr.free_symbols})
+        fn = _lambdify(real, ("x", "v"))
+        syms = {s.name: s for s in real.free_symbols}
+        fx = _lambdify(sp.diff(real, syms["x"]) if "x" in syms else sp.S(0), ("x", "v"))
+        fv = _lambdify(sp.diff(real, syms["v"]) if "v" in syms else sp.S(0), ("x", "v"))
+        jac = lambda x, v: (-1.0 + eps * fx(x, v), eps * fv(x, v))  # noqa: E731
+        names = {sym: r"\dot x" for sym in expr.free_symbols if sym.name == "v"}
+        eq = rf"\ddot x + x = {eps:g}\,\left({sp.latex(expr, symbol_names=names)}\right)"
+    elif callable(f):
+        expr, jac = None, None
+
+        def fn(x: Array, v: Array) -> Array:
+            return np.asarray(f(x, v), float) + _zeros(x, v)
+
+        eq = rf"\ddot x + x = {eps:g}\,f(x, \dot x)"
+    else:
+        raise ValueError(f"f must be a sympy expression in x, v or a callable, got {f!r}")
+    return WeaklyNonlinear(
+        "weakly nonlinear",
+        lambda x, v: -np.asarray(x, float) + eps * fn(x, v),
+        params={"eps": eps},
+        jac=jac,
+        potential=lambda x: 0.5 * np.asarray(x, float) ** 2,
+        conservative=eps == 0,
+        stiffness=max(1.0, abs(eps)),
+        equation=eq,
+        f=fn,
+        f_expr=expr,
+    )

@@ -1,0 +1,84 @@
+"""The thin ipywidgets wrapper every explorer shares: controls above a redrawn figure.
+
+An explorer of the book is a pure drawing function (``draw(*values) -> Figure``) and a
+row of controls; :func:`explorer` wires them: whenever a control moves, the output area
+is cleared and shows ``draw`` of the current values. A drawing that cannot be made for
+the chosen values (a ``ValueError``, e.g. no cycle for these parameters) prints why
+instead of breaking the widget.
+
+Examples
+--------
+>>> import ipywidgets as w
+>>> import matplotlib
+>>> matplotlib.use("Agg")
+>>> import matplotlib.pyplot as plt
+>>> seen = []
+>>> def draw(a):
+...     seen.append(a)
+...     return plt.figure()
+>>> import contextlib, io
+>>> with contextlib.redirect_stdout(io.StringIO()):  # headless, the figures print as text
+...     box = explorer(draw, [w.FloatSlider(value=1.0, description="a")])
+...     box.children[0].children[0].value = 2.0
+>>> seen
+[1.0, 2.0]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
+
+__all__ = []
+
+def explorer(
+    draw: Callable[..., Figure],
+    controls: Sequence[Any],
+    *,
+    errors: tuple[type[BaseException], ...] = (ValueError,),
+    failure: str = "cannot draw",
+) -> Any:
+    """Controls in a row above an output area showing ``draw(*values)``.
+
+    Parameters
+    ----------
+    draw : callable
+        Called with the controls' values, in order; returns a matplotlib figure (closed
+        after display).
+    controls : sequence of ipywidgets
+        Sliders, dropdowns, ...: anything with a ``value`` trait.
+    errors : tuple of exception types
+        What ``draw`` may raise for values it cannot draw; the output then prints
+        ``f"{failure}: {error}"``.
+    failure : str
+        The start of that message.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        ``children[0]`` is the row of controls, ``children[-1]`` the output area. It is
+        drawn once for the initial values.
+    """
+    import ipywidgets as w
+    from IPython.display import display
+
+    out = w.Output()
+
+    def redraw(*_: Any) -> None:
+        out.clear_output(wait=True)
+        with out:
+            try:
+                fig = draw(*(c.value for c in controls))
+            except errors as err:
+                print(f"{failure}: {err}")
+                return
+            display(fig)
+            plt.close(fig)
+
+    for control in controls:
+        control.observe(redraw, names="value")
+    redraw()
+    return w.VBox([w.HBox(list(controls)), out])

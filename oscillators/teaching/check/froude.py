@@ -1,0 +1,108 @@
+"""Checkers of Exercise 5.7: the equilibrium and the detachment of Froude's pendulum."""
+
+from __future__ import annotations
+
+import functools
+from typing import Any
+
+from oscillators.teaching.check._answers import _NUMBER_FORMAT
+from oscillators.teaching.check._judge import _number
+from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, _kind
+from oscillators.teaching.check._params import _finite_param, _positive_param, _rtol
+from oscillators.teaching.check._result import CheckResult
+
+__all__ = []
+
+def _froude(v0: float, delta: float, omega0: float, r0: float) -> Any:
+    from oscillators.models.friction.belt import froude_pendulum
+
+    return froude_pendulum(v0=v0, delta=delta, omega0=omega0, r0=r0)
+
+
+def _froude_params(v0: Any, delta: Any, omega0: Any) -> tuple[float, float, float]:
+    v0, omega0 = _positive_param("v0", v0), _positive_param("omega0", omega0)
+    delta = _finite_param("delta", delta)
+    if delta < 0:
+        raise ValueError(f"delta must be >= 0, got {delta!r}")
+    return v0, delta, omega0
+
+
+def exercise_5_7_fixed_point_angle(answer: Any, v0: float = 0.5, delta: float = 0.01,
+                                   omega0: float = 2.0, r0: float = 1.0, *,
+                                   rtol: float = 1e-4) -> CheckResult:
+    """The equilibrium angle of Froude's pendulum (textbook friction law, radians).
+
+    Reference: ``osc.froude_pendulum(v0, delta, omega0, r0=r0).fixed_point().x``.
+
+    Examples
+    --------
+    >>> exercise_5_7_fixed_point_angle("asin(0.625/4)").correct
+    True
+    """
+    v0, delta, omega0 = _froude_params(v0, delta, omega0)
+    r0, rtol = _positive_param("r0", r0), _rtol(rtol)
+    ref = float(_froude(v0, delta, omega0, r0).fixed_point().x)
+    hint = ("At rest the shaft still slips under the pendulum at the relative speed −v0: the "
+            "friction moment m_r(−v0) balances the gravity moment ω0² sin φ.")
+    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+
+
+def exercise_5_7_fixed_point_type(answer: Any, v0: float = 0.5, delta: float = 0.01,
+                                  omega0: float = 2.0, r0: float = 1.0) -> CheckResult:
+    """The type of the equilibrium of Froude's pendulum (self-excitation if unstable).
+
+    Reference: ``osc.froude_pendulum(...).fixed_point().kind``.
+
+    Examples
+    --------
+    >>> exercise_5_7_fixed_point_type("unstable focus").correct
+    True
+    """
+    v0, delta, omega0 = _froude_params(v0, delta, omega0)
+    r0 = _positive_param("r0", r0)
+    ref = _froude(v0, delta, omega0, r0).fixed_point().kind
+    hint = ("Linearise the friction moment about −v0: its slope acts as negative damping; "
+            "compare it with 2δ and look at the characteristic equation.")
+    return _kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
+
+
+@functools.lru_cache(maxsize=32)
+def _detachment_threshold(v0: float, delta: float, omega0: float) -> float:
+    lo, hi = 1e-6, 1.0
+    while _froude(v0, delta, omega0, hi).detachment_point is not None:
+        lo, hi = hi, 2 * hi
+        if hi > 1e8:
+            raise ValueError("no detachment threshold found below r0 = 1e8")
+    if _froude(v0, delta, omega0, lo).detachment_point is None:
+        raise ValueError("the pendulum never detaches for these parameters")
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if _froude(v0, delta, omega0, mid).detachment_point is None:
+            hi = mid
+        else:
+            lo = mid
+        if hi - lo <= 1e-13 * hi:
+            break
+    return 0.5 * (lo + hi)
+
+
+def exercise_5_7_detachment_threshold(answer: Any, v0: float = 0.5, delta: float = 0.01,
+                                      omega0: float = 2.0, *,
+                                      rtol: float = 1e-4) -> CheckResult:
+    """The largest static friction threshold ``r0`` for which the pendulum can detach.
+
+    Reference: bisection on ``r0`` of whether ``osc.froude_pendulum(...)`` has a detachment
+    point. Relative tolerance ``rtol`` (1e-4).
+
+    Examples
+    --------
+    >>> exercise_5_7_detachment_threshold(4.01).correct
+    True
+    """
+    v0, delta, omega0 = _froude_params(v0, delta, omega0)
+    rtol = _rtol(rtol)
+    ref = _detachment_threshold(v0, delta, omega0)
+    hint = ("While the pendulum sticks it turns with the shaft; it can leave only where the "
+            "largest friction moment the contact can give is balanced by gravity and damping, "
+            "and sin φ cannot exceed its largest value.")
+    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)

@@ -1,0 +1,131 @@
+"""Checkers of Exercise 5.12: relaxation oscillations for large damping."""
+
+from __future__ import annotations
+
+import functools
+from typing import Any
+
+from oscillators.core.formula import to_expression
+from oscillators.teaching.check._answers import _LIST_FORMAT, _NUMBER_FORMAT
+from oscillators.teaching.check._judge import _number, _unordered
+from oscillators.teaching.check._params import _positive_param, _rtol, _text_param
+from oscillators.teaching.check._result import CheckResult
+
+__all__ = []
+
+_PHI_DEFAULT = "-(1 + x - x**2)"
+
+
+@functools.lru_cache(maxsize=16)
+def _relaxed(phi: str) -> Any:
+    from oscillators.asymptotics.relaxation import relaxation
+
+    return relaxation(phi)
+
+
+_RELAX_HINT = ("Slow motion: drop the inertia term; it breaks down where the damping "
+               "coefficient vanishes. Fast motion (jump): drop the restoring force; the first "
+               "integral x_τ + Φ(x) = const with x_τ = 0 at both ends links fold and landing.")
+
+
+def exercise_5_12_folds(answer: Any, phi: str = _PHI_DEFAULT, *,
+                        rtol: float = 1e-4) -> CheckResult:
+    """The two folds (ends of the slow branches) of ``x'' + x + mu*phi(x)*x' = 0``.
+
+    Two numbers in any order; reference ``osc.relaxation(phi).folds``; relative 1e-4.
+    The default ``phi`` is the textbook's ``-(1 + x - x^2)``.
+
+    Examples
+    --------
+    >>> exercise_5_12_folds(["(1 - sqrt(5))/2", "(1 + sqrt(5))/2"]).correct
+    True
+    """
+    rtol = _rtol(rtol)
+    ref = _relaxed(_text_param("phi", phi)).fold_values
+    return _unordered(answer, ref, rtol=rtol, hint=_RELAX_HINT,
+                      fmt=_LIST_FORMAT.replace("[x1, x2, x3]", "[x1, x2]"))
+
+
+def exercise_5_12_landings(answer: Any, phi: str = _PHI_DEFAULT, *,
+                           rtol: float = 1e-4) -> CheckResult:
+    """Where the two jumps end (two numbers, any order; ``osc.relaxation(phi).landings``).
+
+    Examples
+    --------
+    >>> exercise_5_12_landings([2.736068, -1.736068]).correct
+    True
+    """
+    rtol = _rtol(rtol)
+    r = _relaxed(_text_param("phi", phi))
+    hint = ("Each jump starts at a fold at rest and ends at the other root of Φ(x) = Φ(fold), "
+            "where Φ' is the damping coefficient. " + _RELAX_HINT)
+    return _unordered(answer, r.landing_values, rtol=rtol, hint=hint,
+                      fmt=_LIST_FORMAT.replace("[x1, x2, x3]", "[x1, x2]"))
+
+
+def exercise_5_12_amplitude(answer: Any, phi: str = _PHI_DEFAULT, *,
+                            rtol: float = 1e-3) -> CheckResult:
+    """The largest ``|x|`` on the relaxation cycle for large ``mu`` (relative 1e-3).
+
+    Examples
+    --------
+    >>> exercise_5_12_amplitude(2.736).correct
+    True
+    """
+    rtol = _rtol(rtol)
+    ref = _relaxed(_text_param("phi", phi)).amplitude
+    return _number(answer, ref, rtol=rtol, hint="The largest excursion is the farther of the "
+                   "two landing points. " + _RELAX_HINT, fmt=_NUMBER_FORMAT)
+
+
+def exercise_5_12_period_coefficient(answer: Any, phi: str = _PHI_DEFAULT, *,
+                                     rtol: float = 1e-4) -> CheckResult:
+    """The coefficient ``c`` of the period ``T ~ c*mu`` for large ``mu`` (relative 1e-4).
+
+    ``answer``: a number or a numeric expression (``log`` allowed). Reference:
+    ``osc.relaxation(phi).period_coefficient``.
+
+    Examples
+    --------
+    >>> exercise_5_12_period_coefficient("15/4 + 2*log(2) - log(19)").correct
+    True
+    """
+    rtol = _rtol(rtol)
+    ref = float(_relaxed(_text_param("phi", phi)).period_coefficient)
+    hint = ("Add the slow times of the two branches: on each, the slow first integral "
+            "S(x) = ln|x| + … changes by S(fold) − S(landing).")
+    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+
+
+@functools.lru_cache(maxsize=16)
+def _numerical_period(phi: str, mu: float) -> float:
+    from oscillators.analysis.cycles import limit_cycle
+    from oscillators.core.symbols import X
+    from oscillators.models.self_excited import lienard_system
+
+    damping = mu * to_expression(phi, {"x": X}, "phi")
+    guess = _relaxed(phi).amplitude
+    return float(limit_cycle(lienard_system(damping, X), guess=guess).period)
+
+
+def exercise_5_12_numerical_period(answer: Any, mu: float = 10.0, phi: str = _PHI_DEFAULT, *,
+                                   rtol: float = 1e-3) -> CheckResult:
+    """The period of the limit cycle by numerical integration for the given ``mu``.
+
+    Reference: ``osc.limit_cycle`` of the Liénard system ``x'' + mu*phi(x)*x' + x = 0``.
+    Relative tolerance ``rtol`` (1e-3). The asymptotic ``c*mu`` gets its own hint.
+
+    Examples
+    --------
+    >>> exercise_5_12_numerical_period(24.84).correct
+    True
+    """
+    mu, rtol = _positive_param("mu", mu), _rtol(rtol)
+    phi = _text_param("phi", phi)
+    ref = _numerical_period(phi, mu)
+    asym = float(_relaxed(phi).period_coefficient) * mu
+    traps = [(asym, "That is the leading asymptotic value c·μ; the question asks for the period "
+                    "of the integrated equation, which is longer at moderate μ.")]
+    hint = ("Integrate from a point near the cycle until the transient has died out, then "
+            "measure the time between successive maxima of x.")
+    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)

@@ -1,0 +1,281 @@
+"""Checkers of Exercises 5.2 and 5.3: Lindstedt–Poincaré series and the period by quadrature."""
+
+from __future__ import annotations
+
+import functools
+import math
+from typing import Any
+
+import sympy as sp
+
+from oscillators.teaching.check._answers import (
+    _NUMBER_FORMAT,
+    EPS,
+    TAU,
+    A,
+    _as_formula,
+    _canon,
+    _names,
+)
+from oscillators.teaching.check._evaluation import _same_function
+from oscillators.teaching.check._judge import _guarded, _number
+from oscillators.teaching.check._judge_formula import _formula
+from oscillators.teaching.check._params import _finite_param, _positive_param, _rtol, _text_param
+from oscillators.teaching.check._result import CheckResult, _correct, _Unreadable, _wrong
+
+__all__ = []
+
+_SERIES_NAMES = _names(EPS, A)
+
+_SERIES_DOMAINS = {EPS: (0.02, 0.4), A: (0.3, 2.5)}
+
+_SERIES_FORMAT = ("Give a formula in eps and a as a string, e.g. \"eps*a - eps**3/a\" "
+                  "(products with *, powers with ** or ^).")
+
+
+@functools.lru_cache(maxsize=32)
+def _lindstedt(g: str, order: int) -> Any:
+    from oscillators.asymptotics.lindstedt import lindstedt
+
+    return lindstedt(g, order)
+
+
+def _series(g: Any, order: int = 2) -> Any:
+    return _lindstedt(_text_param("g", g), order)
+
+
+_EPS_POWER = ("In the textbook's convention the k-th frequency correction carries the factor "
+              "eps**k: include the power of ε.")
+
+
+def exercise_5_2_omega2(answer: Any, g: str = "x**3") -> CheckResult:
+    """The second frequency correction ``omega_2`` of ``x'' + x + eps*g(x) = 0`` (formula).
+
+    Reference: ``osc.lindstedt(g, 2).omega_terms[2]`` (it contains ``eps**2``, as in the
+    textbook). Compared exactly. The default ``g`` is Duffing's ``x**3`` (Exercise 5.2).
+
+    Examples
+    --------
+    >>> exercise_5_2_omega2("-21/256*eps^2*a^4").correct
+    True
+    >>> exercise_5_2_omega2("-21/256*a^4").correct
+    False
+    """
+    ref = _canon(_series(g).omega_terms[2])
+    hint = ("Collect the resonant (cos τ) terms of the second-order equation, including the "
+            "cross terms of ω₁ with x₁, and set their coefficient to zero.")
+    traps = [(ref / EPS**2, _EPS_POWER)]
+    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                    traps=traps, fmt=_SERIES_FORMAT)
+
+
+def exercise_5_2_omega(answer: Any, g: str = "x**3") -> CheckResult:
+    """The frequency ``omega = 1 + omega_1 + omega_2`` to second order (formula).
+
+    Reference: ``osc.lindstedt(g, 2).omega``. Compared exactly.
+
+    Examples
+    --------
+    >>> exercise_5_2_omega("1 + 3*eps*a**2/8 - 21*eps**2*a**4/256").correct
+    True
+    """
+    ref = _canon(_series(g).omega)
+    hint = "Add the first- and second-order corrections to the linear frequency."
+    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                    fmt=_SERIES_FORMAT)
+
+
+@_guarded
+def _series_formula(answer: Any, reference: sp.Expr, order: int, hint: str) -> CheckResult:
+    expr = _as_formula(answer, _SERIES_NAMES)
+    if sp.count_ops(expr) > 200:
+        raise _Unreadable("the formula is too long to expand")
+    truncated = sp.series(expr, EPS, 0, order + 1).removeO()
+    if _same_function(truncated, reference, _SERIES_DOMAINS):
+        extra = "" if _same_function(expr, reference, _SERIES_DOMAINS) else (
+            " (your expression also has terms beyond the order asked for; they were ignored)")
+        return _correct(f"Correct to order eps**{order}: {sp.sstr(truncated)}{extra}.")
+    return _wrong(hint)
+
+
+def exercise_5_2_period(answer: Any, g: str = "x**3") -> CheckResult:
+    """The period ``T`` through second order in ``eps`` (formula in ``eps``, ``a``).
+
+    Reference: ``osc.lindstedt(g, 2).period``. The answer is expanded in ``eps`` to second
+    order and then compared exactly, so ``2*pi/omega`` with the second-order ``omega`` is
+    accepted as well as the expanded polynomial.
+
+    Examples
+    --------
+    >>> exercise_5_2_period("2*pi*(1 - 3*eps*a^2/8 + 57*eps^2*a^4/256)").correct
+    True
+    >>> exercise_5_2_period("2*pi/(1 + 3*eps*a^2/8 - 21*eps^2*a^4/256)").correct
+    True
+    """
+    ref = _canon(_series(g).period)
+    hint = ("Expand 2π/ω with ω = 1 + ω₁ + ω₂ as a series in ε: the square of the "
+            "first-order term contributes at second order too.")
+    return _series_formula(answer, ref, 2, hint, fmt=_SERIES_FORMAT)
+
+
+@functools.lru_cache(maxsize=64)
+def _quadratic_orbit(eps: float, x0: float) -> tuple[float, float, float]:
+    from oscillators.analysis.energy import turning_points
+    from oscillators.analysis.period import period
+    from oscillators.models.conservative import quadratic
+
+    system = quadratic(eps)
+    e0 = float(system.energy(x0, 0.0))
+    x_m, x_M = turning_points(system, e0)
+    other = x_m if abs(x_m - x0) > abs(x_M - x0) else x_M
+    return e0, other, period(system, x0=x0)
+
+
+def _quadratic_params(eps: Any, x0: Any) -> tuple[float, float]:
+    eps, x0 = _finite_param("eps", eps), _positive_param("x0", x0)
+    _quadratic_orbit(eps, x0)  # raises ValueError when the orbit is not closed
+    return eps, x0
+
+
+def exercise_5_3_energy(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
+                        rtol: float = 1e-3) -> CheckResult:
+    """The energy ``E0`` of ``x'' + x + eps x^2 = 0`` released from rest at ``x0`` (> 0).
+
+    Reference: ``osc.quadratic(eps).energy(x0, 0)``; relative tolerance ``rtol`` (1e-3).
+
+    Examples
+    --------
+    >>> exercise_5_3_energy(0.533).correct, exercise_5_3_energy(0.5).correct
+    (True, False)
+    """
+    eps, x0 = _quadratic_params(eps, x0)
+    rtol = _rtol(rtol)
+    ref = _quadratic_orbit(eps, x0)[0]
+    hint = "At the release the mass is at rest: all the energy is potential energy U(x0)."
+    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+
+
+def exercise_5_3_turning_point(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
+                               rtol: float = 1e-4) -> CheckResult:
+    """The other turning point ``x_m`` of the orbit released at ``x0`` (relative ``rtol``).
+
+    Reference: :func:`oscillators.analysis.energy.turning_points` of ``osc.quadratic(eps)``.
+
+    Examples
+    --------
+    >>> exercise_5_3_turning_point(-1.0718).correct
+    True
+    """
+    eps, x0 = _quadratic_params(eps, x0)
+    rtol = _rtol(rtol)
+    ref = _quadratic_orbit(eps, x0)[1]
+    hint = ("Solve U(x) = E0 for the root on the other side of the centre; the release point "
+            "is one root, so the cubic can be divided by (x − x0).")
+    traps = [(x0, "That is the release point; the question asks for the turning point on the "
+                  "other side.")]
+    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)
+
+
+@functools.lru_cache(maxsize=64)
+def _series_period_value(eps: float, x0: float) -> float:
+    return float(_lindstedt("x**2", 2).period_at(eps, x0))
+
+
+def exercise_5_3_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
+                        rtol: float = 1e-4) -> CheckResult:
+    """The period by the quadrature of textbook Eq. (5.3) (relative ``rtol``, 1e-4).
+
+    Reference: ``osc.period(osc.quadratic(eps), x0=x0)``. The tolerance is tight enough to
+    tell the quadrature from the second-order series (which gets its own hint).
+
+    Examples
+    --------
+    >>> exercise_5_3_period(6.312).correct, exercise_5_3_period(6.309).correct
+    (True, False)
+    """
+    eps, x0 = _quadratic_params(eps, x0)
+    rtol = _rtol(rtol)
+    ref = _quadratic_orbit(eps, x0)[2]
+    traps = [
+        (_series_period_value(eps, x0), "That is close to the value of the perturbation series; "
+                                         "the question asks for the quadrature of Eq. (5.3)."),
+        (2 * math.pi, "That is the period of the linear oscillator; the nonlinearity changes it."),
+    ]
+    hint = ("Integrate dx / sqrt(2(E0 − U(x))) from the left to the right turning point and "
+            "double it; the integrand is singular at both ends, so substitute or use a "
+            "quadrature that copes with end-point singularities.")
+    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)
+
+
+def exercise_5_3_omega1(answer: Any, g: str = "x**2") -> CheckResult:
+    """The first frequency correction ``omega_1`` of ``x'' + x + eps*g(x) = 0`` (formula).
+
+    Reference: ``osc.lindstedt(g, 1).omega_terms[1]``; compared exactly.
+
+    Examples
+    --------
+    >>> exercise_5_3_omega1(0).correct, exercise_5_3_omega1("eps*a").correct
+    (True, False)
+    """
+    ref = _canon(_lindstedt(_text_param("g", g), 1).omega_terms[1])
+    hint = ("Write x0² with cos²τ = (1 + cos 2τ)/2 and look for a cos τ term in the "
+            "first-order equation.")
+    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                    fmt=_SERIES_FORMAT)
+
+
+def exercise_5_3_x1(answer: Any, g: str = "x**2") -> CheckResult:
+    """The first correction ``x_1(tau)`` (formula in ``eps``, ``a``, ``tau``; exact).
+
+    Reference: ``osc.lindstedt(g, 2).x_terms[1]`` with ``x_1(0) = x_1'(0) = 0``.
+
+    Examples
+    --------
+    >>> exercise_5_3_x1("eps*a**2/6*(-3 + 2*cos(tau) + cos(2*tau))").correct
+    True
+    """
+    ref = _canon(_series(g).x_terms[1])
+    names = _names(EPS, A, TAU)
+    domains = {**_SERIES_DOMAINS, TAU: (0.1, 6.2)}
+    hint = ("Solve x₁'' + x₁ = −ε x₀² with x₀ = a cos τ: a constant and a cos 2τ part, plus the "
+            "free cos τ term fixed by x₁(0) = 0.")
+    fmt = "Give a formula in eps, a and tau as a string, e.g. \"eps*a*cos(tau)**2\"."
+    return _formula(answer, ref, names=names, domains=domains, hint=hint, fmt=fmt)
+
+
+def exercise_5_3_omega2(answer: Any, g: str = "x**2") -> CheckResult:
+    """The second frequency correction ``omega_2`` (formula in ``eps``, ``a``; exact).
+
+    Reference: ``osc.lindstedt(g, 2).omega_terms[2]``.
+
+    Examples
+    --------
+    >>> exercise_5_3_omega2("-5/12*eps^2*a^2").correct
+    True
+    """
+    ref = _canon(_series(g).omega_terms[2])
+    hint = ("Write −2ε x₀ x₁ as a sum of harmonics and remove the resonant cos τ term of the "
+            "second-order equation.")
+    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                    traps=[(ref / EPS**2, _EPS_POWER)], fmt=_SERIES_FORMAT)
+
+
+def exercise_5_3_series_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
+                               rtol: float = 1e-4) -> CheckResult:
+    """The period from the second-order series, ``2 pi / omega`` expanded (relative 1e-4).
+
+    Reference: ``osc.lindstedt("x**2", 2).period_at(eps, x0)`` (the amplitude ``a`` of the
+    series is the release point ``x0``).
+
+    Examples
+    --------
+    >>> exercise_5_3_series_period(6.309).correct, exercise_5_3_series_period(6.312).correct
+    (True, False)
+    """
+    eps, x0 = _quadratic_params(eps, x0)
+    rtol = _rtol(rtol)
+    ref = _series_period_value(eps, x0)
+    traps = [(_quadratic_orbit(eps, x0)[2], "That is close to the quadrature value; the question "
+                                            "asks for the value of the series.")]
+    hint = "Insert the numbers into T = 2π/ω with the second-order ω, expanded in ε."
+    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)

@@ -1,0 +1,73 @@
+"""Checkers of Exercise 5.6: the turning angles of the pendulum with quadratic damping."""
+
+from __future__ import annotations
+
+import functools
+import math
+from typing import Any
+
+from oscillators.teaching.check._answers import _LIST_FORMAT, _NUMBER_FORMAT
+from oscillators.teaching.check._judge import _number, _sequence
+from oscillators.teaching.check._params import _finite_param, _int_param, _positive_param, _rtol
+from oscillators.teaching.check._result import CheckResult
+
+__all__ = []
+
+@functools.lru_cache(maxsize=64)
+def _turbulent_angles(c: float, phi0: float, n: int) -> tuple[float, ...]:
+    from oscillators.models.friction.quadratic_damping import turbulent_turning_points
+
+    seq = turbulent_turning_points(phi0, 2 * c, n=n, potential="pendulum")
+    return tuple(float(x) for x in seq.turning_points)
+
+
+def _turbulent_params(c: Any, phi0: Any) -> tuple[float, float]:
+    c, phi0 = _positive_param("c", c), _finite_param("phi0", phi0)
+    if not 0 < abs(phi0) < math.pi:
+        raise ValueError(f"phi0 must satisfy 0 < |phi0| < pi (released below the top), got "
+                         f"{phi0!r}")
+    return c, phi0
+
+
+_TURB_HINT = ("For a swing in the positive direction v² = e^(−αφ)[U₊(φᵢ) − U₊(φ)] with α = 2c: "
+              "the next turning angle is the other root of U₊(φ) = U₊(φᵢ) (and U₋ for the "
+              "swing back); solve it numerically, e.g. with brentq.")
+
+
+def exercise_5_6_first_turning_angle(answer: Any, c: float = 0.5, phi0: float = -3.0, *,
+                                     rtol: float = 1e-3) -> CheckResult:
+    """The first turning angle after release from rest at ``phi0`` (radians, relative 1e-3).
+
+    ``phi'' + c phi'|phi'| + sin phi = 0`` (``omega0 = 1``). Reference:
+    ``osc.turbulent_turning_points(phi0, 2c, potential="pendulum")``.
+
+    Examples
+    --------
+    >>> exercise_5_6_first_turning_angle(0.7988).correct
+    True
+    """
+    c, phi0 = _turbulent_params(c, phi0)
+    rtol = _rtol(rtol)
+    ref = _turbulent_angles(c, phi0, 1)[1]
+    traps = [(-phi0, "Without damping the pendulum would swing to −φ0; the damping makes the "
+                     "swing shorter."),
+             (math.degrees(ref), "Give the angle in radians, not degrees.")]
+    return _number(answer, ref, rtol=rtol, hint=_TURB_HINT, traps=traps, fmt=_NUMBER_FORMAT)
+
+
+def exercise_5_6_turning_angles(answer: Any, c: float = 0.5, phi0: float = -3.0, n: int = 4,
+                                *, rtol: float = 1e-3) -> CheckResult:
+    """The first ``n`` turning angles after the release (``phi0`` may lead the list).
+
+    Tolerance ``rtol`` relative to the largest angle. Reference as in
+    :func:`exercise_5_6_first_turning_angle`.
+
+    Examples
+    --------
+    >>> exercise_5_6_turning_angles([0.79884, -0.51263, 0.37990, -0.30234]).correct
+    True
+    """
+    c, phi0 = _turbulent_params(c, phi0)
+    n, rtol = _int_param("n", n, 1), _rtol(rtol)
+    ref = _turbulent_angles(c, phi0, n)
+    return _sequence(answer, ref, rtol=rtol, hint=_TURB_HINT, fmt=_LIST_FORMAT)

@@ -1,0 +1,65 @@
+"""Helpers for the tests of the built HTML (``make book`` output in ``_build/html``).
+
+The site tests need a built book, and the browser tests a Chromium. On a developer machine
+without them the tests are skipped with the reason; under CI (``CI=true``) a missing build or
+browser is a failure, since CI builds the book first and installs Chromium.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+
+import pytest
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SITE = ROOT / "_build" / "html"
+IN_CI = os.environ.get("CI", "").lower() == "true"
+
+
+def require(condition: bool, reason: str) -> None:
+    """Skip with ``reason`` unless under CI, where the missing piece is a failure."""
+    if not condition:
+        if IN_CI:
+            pytest.fail(f"{reason} (CI=true: this is required)")
+        pytest.skip(reason)
+
+
+def require_site() -> pathlib.Path:
+    require((SITE / "index.html").exists(), "no built book in _build/html: run `make book`")
+    return SITE
+
+
+def chromium_path() -> str | None:
+    """The Chromium to drive: $CHROMIUM, or Debian's /usr/bin/chromium."""
+    for candidate in (os.environ.get("CHROMIUM"), shutil.which("chromium"),
+                      shutil.which("chromium-browser")):
+        if candidate and pathlib.Path(candidate).exists():
+            return candidate
+    return None
+
+
+def toc_files() -> list[str]:
+    """Every file of ``_toc.yml`` (root first), without suffix: ``book/intro``, ..."""
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    files = [toc["root"]]
+
+    def walk(node: object) -> None:
+        if isinstance(node, dict):
+            if "file" in node:
+                files.append(node["file"])
+            for value in node.values():
+                walk(value)
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    walk({k: v for k, v in toc.items() if k != "root"})
+    return files
+
+
+def chapter_pages() -> list[str]:
+    """The pages of the table of contents, as paths relative to the site ('book/intro.html')."""
+    return [f + ".html" for f in toc_files()]

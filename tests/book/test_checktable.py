@@ -1,0 +1,160 @@
+"""The page check table: failing entries raise, tolerances follow the printed precision."""
+
+import html
+import json
+
+import pytest
+import sympy
+
+from bookkit.checktable import CheckFailure, CheckTable, printed_tolerance
+from bookkit.sphinxext import _CHECKS
+
+
+@pytest.mark.parametrize(
+    ("printed", "tol"),
+    [
+        ("6.312", 5e-4),
+        ("-1.0718", 5e-5),
+        ("10.1735", 5e-5),
+        ("2", 0.5),
+        ("0.533", 5e-4),
+        ("1.2e-3", 5e-5),
+        ("2.736", 5e-4),
+        ("3.83171", 5e-6),
+    ],
+)
+def test_tolerance_is_half_a_unit_in_the_last_printed_digit(printed, tol):
+    assert printed_tolerance(printed) == pytest.approx(tol, rel=1e-12)
+
+
+@pytest.mark.parametrize("bad", ["", "abc", "6.3.1", "1/2", None, 6.312])
+def test_tolerance_rejects_what_is_not_a_printed_number(bad):
+    with pytest.raises(ValueError, match="printed"):
+        printed_tolerance(bad)
+
+
+def test_printed_value_inside_and_outside_its_precision():
+    t = CheckTable("test")
+    t.number("inside", "6.312", 6.31249)
+    t.number("edge below", "6.312", 6.3115001)
+    assert t.ok
+    t.number("outside", "6.312", 6.3126)
+    assert not t.ok
+    assert [e.name for e in t.failures] == ["outside"]
+
+
+def test_a_failing_entry_raises_on_show():
+    t = CheckTable("test")
+    t.number("good", "2", 2.3)
+    t.number("bad", "0.533", 0.5)
+    with pytest.raises(CheckFailure, match="bad"):
+        t.show()
+
+
+def test_a_passing_table_shows_without_raising(capsys):
+    t = CheckTable("test")
+    t.number("period", "6.312", 6.3120)
+    t.show()
+
+
+def test_an_empty_table_is_an_error():
+    with pytest.raises(CheckFailure, match="empty"):
+        CheckTable("test").show()
+
+
+def test_exact_values_are_compared_to_floating_point_accuracy():
+    t = CheckTable("test")
+    t.number("sqrt 7", sympy.sqrt(7), 7**0.5)
+    t.number("nine", 9, 9.0)
+    assert t.ok
+    t.number("sqrt 7 rounded", sympy.sqrt(7), 2.6458)  # close, but not exact
+    assert not t.ok
+
+
+def test_a_float_textbook_value_is_refused_as_ambiguous():
+    with pytest.raises(ValueError, match="as printed"):
+        CheckTable("test").number("x", 6.312, 6.312)
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), "x", None])
+def test_non_finite_computed_values_are_refused(bad):
+    with pytest.raises(ValueError, match="computed"):
+        CheckTable("test").number("x", "1.0", bad)
+
+
+def test_formulas_compare_exactly():
+    eps, a = sympy.symbols("eps a")
+    t = CheckTable("test")
+    t.formula("omega1", "3*eps*a**2/8", sympy.Rational(3, 8) * eps * a**2)
+    t.formula(
+        "trig identity",
+        "cos(3*x)",
+        4 * sympy.cos(sympy.Symbol("x")) ** 3 - 3 * sympy.cos(sympy.Symbol("x")),
+    )
+    assert t.ok
+    t.formula("wrong coefficient", "3*eps*a**2/8", sympy.Rational(3, 7) * eps * a**2)
+    assert not t.ok
+
+
+def test_an_erratum_is_checked_against_the_corrected_value():
+    t = CheckTable("test")
+    t.number("misprint", "1.500", 1.25, erratum="1.250")
+    assert t.ok
+    assert t.entries[0].textbook == "1.500" and t.entries[0].erratum == "1.250"
+    t.number("misprint kept", "1.500", 1.5, erratum="1.250")
+    assert not t.ok
+
+
+def test_value_entries():
+    t = CheckTable("test")
+    t.value("type", "saddle", "saddle")
+    t.value("count", 5, 5)
+    assert t.ok
+    t.value("type", "saddle", "centre")
+    assert not t.ok
+
+
+def test_html_carries_rows_for_the_coverage_page():
+    t = CheckTable("Section 5.1")
+    t.number("period", "6.312", 6.3121, ref="Exercise 5.3")
+    match = _CHECKS.search(t.to_html())
+    data = json.loads(html.unescape(match.group(1)))
+    assert data["page"] == "Section 5.1"
+    assert data["entries"][0]["name"] == "period" and data["entries"][0]["passed"] is True
+    assert "pass" in t.to_text()
+
+
+def test_formulas_may_contain_functions_and_derivatives():
+    t, g, length = sympy.symbols("t g l")
+    phi = sympy.Function("varphi")(t)
+    t_ = CheckTable("test")
+    t_.formula("pendulum", "Derivative(varphi(t), (t, 2)) + g/l*sin(varphi(t))",
+               phi.diff(t, 2) + g / length * sympy.sin(phi))
+    assert t_.ok
+
+
+def test_formula_names_refer_to_the_computed_symbols_with_their_assumptions():
+    eps, a = sympy.symbols("eps a", positive=True)
+    t_ = CheckTable("test")
+    t_.formula("sqrt needs positivity", "a*sqrt(eps)", sympy.sqrt(eps * a**2))
+    assert t_.ok
+
+
+def test_value_with_an_erratum_compares_with_the_correction():
+    t = CheckTable("test")
+    t.value("bifurcation", "saddle-node", "pitchfork", erratum="pitchfork")
+    assert t.ok and t.entries[0].erratum == "pitchfork"
+    t.value("bifurcation", "saddle-node", "saddle-node", erratum="pitchfork")
+    assert not t.ok
+
+
+def test_cross_checks_need_a_tolerance_and_can_fail():
+    t = CheckTable("test")
+    t.agree("period: simulation vs quadrature", 6.3116, 6.31160001, rel=1e-8)
+    assert t.ok and t.entries[0].kind == "cross-check"
+    t.agree("too far", 6.3116, 6.3117, rel=1e-8)
+    assert not t.ok
+    with pytest.raises(ValueError, match="tolerance"):
+        t.agree("no tolerance", 1.0, 1.0)
+    with pytest.raises(ValueError, match="reference"):
+        t.agree("nan", float("nan"), 1.0, rel=1e-3)
