@@ -21,6 +21,8 @@ $(STAMP): requirements.txt pyproject.toml
 	$(PY) -m pip install --quiet -r requirements.txt
 	touch $(STAMP)
 
+# the notebooks are executed two at a time into _build/.jupyter_cache (bookkit.execute),
+# then the HTML is built from that cache
 book: $(STAMP)
 	$(PY) -m bookkit.execute .
 	$(VENV)/bin/jupyter-book build . --builder html $(JB_FLAGS)

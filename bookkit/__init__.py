@@ -4,11 +4,16 @@ Nothing in :mod:`oscillators` imports this package. It holds:
 
 - :mod:`bookkit.checktable`: the page check table (:class:`CheckTable`), the last cell of
   every chapter;
-- :mod:`bookkit.execute`: executes the notebooks into the build's cache, emptied when the
-  package changes (:mod:`bookkit.package_hash`);
-- :mod:`bookkit.sphinxext`: the Sphinx extension that writes the coverage page;
-- :mod:`bookkit.notebooks`: the stored form of a notebook (no outputs but the checked ones);
-- :mod:`bookkit.student`: the student edition (solutions removed, answer cells added).
+- :mod:`bookkit.notebooks`: notebooks as JSON dicts, and their stored form (no outputs but
+  the checked ones);
+- :mod:`bookkit.package_hash`: the hash of the package source that executed outputs
+  depend on, and :mod:`bookkit.cache`, which empties the notebook cache when it changes;
+- :mod:`bookkit.execute`: executes the notebooks, two at a time, into the build's cache;
+- :mod:`bookkit.sphinxext`: the Sphinx extension (the coverage page, re-execution when the
+  package changed);
+- the student edition: :mod:`bookkit.solutions` finds and removes the solutions,
+  :mod:`bookkit.answers` writes the answer cells, :mod:`bookkit.student` builds the edition
+  (``python -m bookkit.student``).
 
 Examples
 --------
@@ -19,6 +24,7 @@ Examples
 True
 """
 
-from bookkit.checktable import CheckEntry, CheckFailure, CheckTable, printed_tolerance
+from bookkit.checktable import CheckEntry, CheckFailure, CheckTable
+from bookkit.textbook_values import printed_tolerance
 
 __all__ = ["CheckEntry", "CheckFailure", "CheckTable", "printed_tolerance"]

@@ -10,11 +10,17 @@ the textbook gives exactly (``9``, ``sqrt(7)``, ``3/8``) is compared to floating
 accuracy. Formulas are compared exactly with SymPy. Where the textbook is wrong, the entry
 records an *erratum*: both values are shown and the check uses the corrected value.
 
+The module holds :class:`CheckTable`, its rows :class:`CheckEntry` and
+:class:`CheckFailure`. How a printed value or a typed formula is read (its tolerance, the
+grammar configured for what an author writes) is :mod:`bookkit.textbook_values`.
+
 Examples
 --------
+>>> import sympy
+>>> eps, a = sympy.symbols("eps a", positive=True)
 >>> t = CheckTable("demo")
 >>> t.number("period of Exercise 5.3", "6.312", 6.31204)
->>> t.formula("omega_1", "3*eps*a**2/8", sympy.Rational(3, 8) * eps_ * a_**2)
+>>> t.formula("omega_1", "3*eps*a**2/8", sympy.Rational(3, 8) * eps * a**2)
 >>> t.ok
 True
 >>> t.number("wrong", "6.312", 6.3130)
@@ -26,102 +32,54 @@ from __future__ import annotations
 
 import html
 import json
-import re
 from dataclasses import dataclass, field
-from decimal import Decimal, InvalidOperation
 from typing import Any
 
 import sympy
-from sympy.core.function import AppliedUndef
-from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
+from bookkit.textbook_values import (
+    PRINTED_NUMBER,
+    format_spec,
+    format_value,
+    parse_textbook_formula,
+    printed_tolerance,
+)
 from oscillators.core import validate as _validate
 
-__all__ = ["CheckEntry", "CheckFailure", "CheckTable", "printed_tolerance"]
-
-# symbols for the doctest above (not exported)
-eps_, a_ = sympy.symbols("eps a")
-
-_NUMBER = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*$")
-
+__all__ = ["CheckEntry", "CheckFailure", "CheckTable"]
 
 class CheckFailure(AssertionError):
-    """Raised by :meth:`CheckTable.show` when an entry does not match the textbook."""
-
-
-def printed_tolerance(printed: str) -> float:
-    """Half a unit in the last digit the textbook printed.
-
-    Parameters
-    ----------
-    printed : str
-        A decimal number as printed, e.g. ``"6.312"``, ``"-1.0718"``, ``"2"``, ``"1.2e-3"``.
-
-    Returns
-    -------
-    float
-        ``0.5 * 10**(-decimals)``, scaled by the exponent when there is one.
+    """Raised by :meth:`CheckTable.show` when an entry does not match the textbook.
 
     Examples
     --------
-    >>> printed_tolerance("6.312")
-    0.0005
-    >>> printed_tolerance("-1.0718")
-    5e-05
-    >>> printed_tolerance("10.1735")
-    5e-05
-    >>> printed_tolerance("3")
-    0.5
+    >>> t = CheckTable("demo")
+    >>> t.value("fixed point type", "saddle", "centre")
+    >>> t.show()  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    bookkit.checktable.CheckFailure: 1 check(s) failed on demo: fixed point type
     """
-    if not isinstance(printed, str) or not _NUMBER.match(printed):
-        raise ValueError(f"printed must be a decimal number as a string, got {printed!r}")
-    try:
-        exponent = Decimal(printed.strip()).as_tuple().exponent
-    except InvalidOperation:  # pragma: no cover - guarded by the regex
-        raise ValueError(f"printed must be a decimal number, got {printed!r}") from None
-    return float(Decimal(5) * Decimal(10) ** (int(exponent) - 1))
-
-
-def _parse_formula(text: str | sympy.Basic, like: sympy.Basic | None = None) -> sympy.Expr:
-    """A textbook formula typed by the chapter's author as SymPy syntax.
-
-    Names that occur in ``like`` (the computed expression) mean its symbols and functions,
-    with their assumptions, so that ``"3*eps*a**2/8"`` compares with a computed expression in
-    positive symbols ``eps`` and ``a``.
-    """
-    if isinstance(text, sympy.Basic):
-        return text
-    if not isinstance(text, str):
-        raise ValueError(f"a formula must be a SymPy expression or a string, got {text!r}")
-    # Author-written strings (not user input): still parsed, never eval'd as Python.
-    allowed = {name: getattr(sympy, name) for name in
-               ("sqrt", "sin", "cos", "tan", "exp", "log", "pi", "E", "Rational", "asin",
-                "acos", "atan", "besselj", "Abs", "elliptic_k", "oo", "I", "Derivative")}
-    local: dict[str, Any] = dict(allowed)
-    if like is not None:
-        local.update({str(sym): sym for sym in like.free_symbols})
-        local.update({f.func.__name__: f.func for f in like.atoms(AppliedUndef)})
-    for name, call in re.findall(r"([A-Za-z_][A-Za-z_0-9]*)\s*(\()?", text):
-        if name not in local:  # unknown names: functions where called, symbols elsewhere
-            local[name] = sympy.Function(name) if call else sympy.Symbol(name)
-    return parse_expr(text, local_dict=local, global_dict={"Integer": sympy.Integer,
-                      "Float": sympy.Float, "Symbol": sympy.Symbol},
-                      transformations=standard_transformations, evaluate=True)
-
-
-def _fmt(value: Any) -> str:
-    if isinstance(value, float):
-        if value == 0 or 1e-4 <= abs(value) < 1e6:
-            return f"{value:.10g}"
-        return f"{value:.6e}"
-    if isinstance(value, sympy.Basic):
-        return str(value)
-    return str(value)
 
 
 @dataclass
 class CheckEntry:
-    """One row of the check table (named fields; see :class:`CheckTable`)."""
+    """One row of the check table (named fields; see :class:`CheckTable`).
+
+    The fields are strings as shown in the table (``name``, ``kind``, ``textbook``,
+    ``computed``, ``target``: what the computed value is compared with, ``tolerance``,
+    ``ref``, ``erratum``: None or the corrected value, ``note``) and the verdict ``passed``.
+
+    Examples
+    --------
+    >>> t = CheckTable("demo")
+    >>> t.number("energy E0", "0.533", 0.5333)
+    >>> entry = t.entries[0]
+    >>> entry.target, entry.tolerance, entry.passed
+    ('0.533', '±0.0005 (printed)', True)
+    >>> sorted(entry.as_dict())[:3]
+    ['computed', 'erratum', 'kind']
+    """
 
     name: str
     kind: str  # "number", "formula" or "value"
@@ -135,6 +93,7 @@ class CheckEntry:
     note: str = ""
 
     def as_dict(self) -> dict[str, Any]:
+        """The fields as a dictionary (the JSON rows of the rendered table)."""
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
@@ -142,10 +101,24 @@ class CheckEntry:
 class CheckTable:
     """Page-level table of textbook values and the values the page computes.
 
+    Register entries with :meth:`number`, :meth:`formula`, :meth:`value` and :meth:`agree`;
+    :meth:`show` renders the table and raises :class:`CheckFailure` if an entry fails.
+
     Parameters
     ----------
     page : str
         The chapter this table belongs to (e.g. ``"5.1"`` or ``"Exercise 5.3"``).
+
+    Examples
+    --------
+    >>> a = sympy.Symbol("a", positive=True)
+    >>> t = CheckTable("Exercise 5.9")
+    >>> t.formula("amplitude equation", "a/8*(4 - a**2)", a * (4 - a**2) / 8)
+    >>> t.number("limit-cycle amplitude", "2", 2.0004)
+    >>> print(t.to_text())
+    Check table, Exercise 5.9: 2 entries, 0 failed
+      pass  amplitude equation: textbook a*(4 - a**2)/8, computed a*(4 - a**2)/8, tolerance exact
+      pass  limit-cycle amplitude: textbook 2, computed 2.0004, tolerance ±0.5 (printed)
     """
 
     page: str
@@ -190,12 +163,13 @@ class CheckTable:
         """
         value = _validate.finite("computed", computed)
         target_spec = textbook if erratum is None else erratum
-        target, tol, tol_text = self._target(target_spec, rel)
+        target, tol, tol_text = self._target(
+            target_spec, rel, "textbook" if erratum is None else "erratum")
         passed = abs(value - target) <= tol
         self.entries.append(CheckEntry(
-            name=name, kind="number", textbook=_fmt_spec(textbook), computed=_fmt(value),
-            target=_fmt_spec(target_spec), tolerance=tol_text, passed=bool(passed), ref=ref,
-            erratum=None if erratum is None else _fmt_spec(erratum), note=note))
+            name=name, kind="number", textbook=format_spec(textbook), computed=format_value(value),
+            target=format_spec(target_spec), tolerance=tol_text, passed=bool(passed), ref=ref,
+            erratum=None if erratum is None else format_spec(erratum), note=note))
 
     def formula(
         self,
@@ -210,15 +184,15 @@ class CheckTable:
         """Register a closed-form result, compared exactly: ``simplify(t - c) == 0``."""
         if not isinstance(computed, sympy.Basic):
             computed = sympy.sympify(computed, strict=True)
-        target = _parse_formula(textbook if erratum is None else erratum, computed)
-        shown = _parse_formula(textbook, computed)
-        diff = sympy.simplify(sympy.expand(target - computed))
-        passed = diff == 0
+        shown = parse_textbook_formula(textbook, computed)
+        corrected = (None if erratum is None
+                     else parse_textbook_formula(erratum, computed, "erratum"))
+        target = shown if corrected is None else corrected
+        passed = sympy.simplify(sympy.expand(target - computed)) == 0
         self.entries.append(CheckEntry(
             name=name, kind="formula", textbook=str(shown), computed=str(computed),
             target=str(target), tolerance="exact", passed=bool(passed), ref=ref,
-            erratum=None if erratum is None else str(_parse_formula(erratum, computed)),
-            note=note))
+            erratum=None if corrected is None else str(corrected), note=note))
 
     def value(
         self, name: str, textbook: Any, computed: Any, *, ref: str = "",
@@ -252,13 +226,13 @@ class CheckTable:
         parts = ([f"rel {rel:g}"] if rel is not None else []) + (
             [f"abs {abs_tol:g}"] if abs_tol is not None else [])
         self.entries.append(CheckEntry(
-            name=name, kind="cross-check", textbook=f"(cross-check) {_fmt(r)}",
-            computed=_fmt(c), target=_fmt(r), tolerance=" or ".join(parts),
+            name=name, kind="cross-check", textbook=f"(cross-check) {format_value(r)}",
+            computed=format_value(c), target=format_value(r), tolerance=" or ".join(parts),
             passed=bool(abs(c - r) <= tol), ref=ref, note=note))
 
     @staticmethod
-    def _target(spec: Any, rel: float | None) -> tuple[float, float, str]:
-        if isinstance(spec, str) and _NUMBER.match(spec):
+    def _target(spec: Any, rel: float | None, param: str) -> tuple[float, float, str]:
+        if isinstance(spec, str) and PRINTED_NUMBER.match(spec):
             tol = printed_tolerance(spec)
             return float(spec), tol, f"±{tol:g} (printed)"
         if isinstance(spec, bool) or isinstance(spec, float):
@@ -266,7 +240,8 @@ class CheckTable:
                 "give the textbook value as printed (a string such as '6.312') or as an "
                 f"exact value (int or SymPy expression), not the float {spec!r}")
         if isinstance(spec, (int, sympy.Basic, str)):
-            exact = _parse_formula(spec) if isinstance(spec, str) else sympy.sympify(spec)
+            exact = (parse_textbook_formula(spec, None, param) if isinstance(spec, str)
+                     else sympy.sympify(spec))
             target = _validate.finite("textbook", exact.evalf(30))
             r = 1e-9 if rel is None else float(rel)
             return target, r * max(1.0, abs(target)), f"rel {r:g} (exact)"
@@ -331,7 +306,3 @@ class CheckTable:
         if not self.ok:
             names = ", ".join(e.name for e in self.failures)
             raise CheckFailure(f"{len(self.failures)} check(s) failed on {self.page}: {names}")
-
-
-def _fmt_spec(spec: Any) -> str:
-    return spec.strip() if isinstance(spec, str) else _fmt(spec)

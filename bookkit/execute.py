@@ -8,51 +8,38 @@ still missing. A notebook that fails is not cached, so the build runs it again a
 with its traceback.
 
 The cache is keyed on the notebooks' code. Their results also depend on the package, so the
-cache is emptied whenever the source of ``oscillators`` changed (see :func:`fresh_cache`);
-on a clean clone (CI) every notebook is executed.
-
-Examples
---------
->>> import tempfile, pathlib
->>> d = pathlib.Path(tempfile.mkdtemp()) / "cache"
->>> fresh_cache(d)
-True
->>> fresh_cache(d)
-False
+cache is emptied whenever the source changed (:func:`bookkit.cache.fresh_cache`); on a clean
+clone (CI) every notebook is executed.
 """
 
 from __future__ import annotations
 
 import argparse
 import pathlib
-import shutil
 import sys
 import time
 
 import yaml
 
-from bookkit.package_hash import package_hash
+from bookkit.cache import fresh_cache
 
-__all__ = []
-
-STAMP = "oscillators-package.sha256"
-
-
-def fresh_cache(cache: str | pathlib.Path) -> bool:
-    """Empty ``cache`` unless it was filled by the current package; True if emptied."""
-    cache = pathlib.Path(cache)
-    stamp = cache / STAMP
-    current = package_hash()
-    if stamp.exists() and stamp.read_text().strip() == current:
-        return False
-    shutil.rmtree(cache, ignore_errors=True)
-    cache.mkdir(parents=True)
-    stamp.write_text(current + "\n")
-    return True
+__all__ = ["execute", "toc_notebooks"]
 
 
 def toc_notebooks(root: str | pathlib.Path) -> list[pathlib.Path]:
-    """The notebooks listed in ``root/_toc.yml``, in order."""
+    """The notebooks listed in ``root/_toc.yml``, in order (entries without one are skipped).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> root = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (root / "_toc.yml").write_text(
+    ...     "format: jb-book\\nroot: intro\\nchapters:\\n- file: a\\n- file: b\\n")
+    >>> for name in ("intro.md", "a.ipynb", "b.ipynb"):
+    ...     _ = (root / name).write_text("")
+    >>> [p.name for p in toc_notebooks(root)]
+    ['a.ipynb', 'b.ipynb']
+    """
     root = pathlib.Path(root)
     toc = yaml.safe_load((root / "_toc.yml").read_text())
     found: list[pathlib.Path] = []
@@ -76,7 +63,28 @@ def toc_notebooks(root: str | pathlib.Path) -> list[pathlib.Path]:
 
 def execute(root: str | pathlib.Path = ".", *, cache: str = "_build/.jupyter_cache",
             timeout: int = 120) -> int:
-    """Fill the cache for the book in ``root``; return the number of notebooks that failed."""
+    """Fill the cache for the book in ``root``; return the number of notebooks that failed.
+
+    Parameters
+    ----------
+    root : path
+        The book (the folder of ``_toc.yml``).
+    cache : str
+        The jupyter-cache folder, relative to ``root``; emptied first if the package changed.
+    timeout : int
+        Seconds a cell may run.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> root = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (root / "_toc.yml").write_text("format: jb-book\\nroot: intro\\n")
+    >>> _ = (root / "intro.md").write_text("# A book without notebooks\\n")
+    >>> execute(root)  # doctest: +ELLIPSIS
+    execute: package changed or no cache: emptied _build/.jupyter_cache
+    execute: 0 executed, 0 failed, 0 crashed, in ... s (the rest were cached)
+    0
+    """
     from jupyter_cache import get_cache
     from jupyter_cache.executors import load_executor
 

@@ -2,8 +2,9 @@
 
 A chapter's outputs depend on the science package and on the check table, so the hash
 covers the source of both :mod:`oscillators` and :mod:`bookkit`, every subpackage included.
-When it changes, :func:`bookkit.execute.fresh_cache` empties the notebook cache and the
-Sphinx extension marks every chapter outdated, so no old number survives a code change.
+When it changes, :func:`bookkit.cache.fresh_cache` empties the notebook cache and the
+Sphinx extension (:mod:`bookkit.sphinxext`) marks every chapter outdated, so no old number
+survives a code change.
 """
 
 from __future__ import annotations

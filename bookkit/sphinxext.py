@@ -1,11 +1,19 @@
-"""Sphinx extension behind the book's coverage page.
+"""The book's Sphinx extension: the coverage page, and re-execution when the package changed.
 
-While Sphinx reads the executed chapters it collects, per page, the check tables that
-:class:`bookkit.CheckTable` rendered (their rows travel as JSON in the table's
-``data-checks`` attribute). The directive ``coverage-table`` (used on ``book/coverage.md``)
-is then replaced, once every page has been read, by two tables: every textbook figure
-5.1-5.32 with a link to the page that regenerates it (or "missing"), and every checked
-number with its verdict. It is generated at build time from the notebooks themselves.
+It does three things, registered by :func:`setup` (listed in ``_config.yml``):
+
+- **The coverage page.** While Sphinx reads the executed chapters it collects, per page,
+  the check tables that :class:`bookkit.CheckTable` rendered (their rows travel as JSON in
+  the table's ``data-checks`` attribute). The directive ``coverage-table`` (used on
+  ``book/coverage.md``) is replaced, once every page has been read, by two tables: every
+  textbook figure 5.1-5.32 with a link to the page that regenerates it (or "missing"), and
+  every checked number with its verdict.
+- **No stale outputs.** When the source of the packages changed since the last build
+  (:func:`bookkit.package_hash.package_hash`), the notebook cache is emptied
+  (:func:`bookkit.cache.fresh_cache`) and every notebook is marked outdated, since Sphinx
+  by itself only rebuilds pages whose own files changed.
+- **One copy of each inline script** on a page (sphinx-thebe registers its configuration
+  once per read, which would declare a constant twice).
 """
 
 from __future__ import annotations
@@ -20,13 +28,15 @@ from sphinx.application import Sphinx
 from sphinx.environment import BuildEnvironment
 from sphinx.util.docutils import SphinxDirective
 
+from bookkit.cache import fresh_cache
 from bookkit.package_hash import package_hash
 
 __all__ = ["setup"]
 
 N_FIGURES = 32
 
-_CHECKS = re.compile(r'<table class="osc-checks" data-checks="([^"]*)"')
+#: A check table as CheckTable.to_html renders it; its rows travel as JSON in data-checks.
+CHECK_TABLE_HTML = re.compile(r'<table class="osc-checks" data-checks="([^"]*)"')
 
 
 class coverage_placeholder(nodes.General, nodes.Element):  # docutils names nodes in lower case
@@ -46,7 +56,7 @@ def _collect_checks(app: Sphinx, doctree: nodes.document) -> None:
     env = app.env
     found = []
     for raw in doctree.findall(nodes.raw):
-        for match in _CHECKS.finditer(raw.astext()):
+        for match in CHECK_TABLE_HTML.finditer(raw.astext()):
             found.append(json.loads(html.unescape(match.group(1))))
     if found:
         store = env.__dict__.setdefault("osc_checks", {})
@@ -195,8 +205,6 @@ def _outdated_by_package(app: Sphinx, env: BuildEnvironment, added: set[str],
     nb_config = getattr(env, "mystnb_config", None)  # myst-nb resolves the cache's path
     cache = getattr(nb_config, "execution_cache_path", "")
     if getattr(nb_config, "execution_mode", "") == "cache" and cache:
-        from bookkit.execute import fresh_cache
-
         fresh_cache(cache)  # cached outputs computed by other package code are dropped
     current = package_hash()
     if getattr(env, "osc_package_hash", None) == current:
@@ -206,7 +214,32 @@ def _outdated_by_package(app: Sphinx, env: BuildEnvironment, added: set[str],
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
-    """Register the directive and the event handlers."""
+    """Register the directive ``coverage-table`` and the event handlers with Sphinx.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application; Sphinx calls this for every extension listed in the configuration.
+
+    Returns
+    -------
+    dict
+        The extension's metadata (safe for parallel reading and writing).
+
+    Examples
+    --------
+    >>> class App:  # records what the extension registers
+    ...     def __init__(self):
+    ...         self.events = []
+    ...     def add_node(self, node): pass
+    ...     def add_directive(self, name, cls): self.directive = name
+    ...     def connect(self, event, handler, priority=500): self.events.append(event)
+    >>> app = App()
+    >>> setup(app)["parallel_read_safe"], app.directive
+    (True, 'coverage-table')
+    >>> app.events[:3]
+    ['doctree-read', 'env-purge-doc', 'env-get-outdated']
+    """
     app.add_node(coverage_placeholder)
     app.add_directive("coverage-table", CoverageTable)
     app.connect("doctree-read", _collect_checks)

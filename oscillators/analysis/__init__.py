@@ -1,5 +1,24 @@
-"""Analyses applied to systems: energy and period, exact solutions,
-fixed points and bifurcations, manifolds, limit cycles, Lienard, energy balance.
+"""Analyses applied to systems: functions that take a System and return a result.
+
+- :mod:`.energy`, :mod:`.wells`, :mod:`.period`: turning points, phase curves, critical
+  energies, the period by quadrature;
+- :mod:`.exact`: the closed-form solutions (Duffing, pendulum, linear damping);
+- :mod:`.fixed_points`, :mod:`.bifurcation`, :mod:`.manifolds`: equilibria, their type,
+  their branches over a parameter, the separatrices of saddles;
+- :mod:`.cycles`: limit cycles with their Floquet multipliers; :mod:`.lienard`: the
+  hypotheses of Lienard's theorem;
+- :mod:`.energy_balance`, :mod:`.sticking`, :mod:`.belt_cycle`: energy per turn and
+  trapping regions, stick phases, the stick-slip cycle; :mod:`.signal`: a frequency
+  measured off a simulated signal.
+
+Examples
+--------
+>>> import oscillators as osc
+>>> from oscillators import analysis
+>>> round(analysis.period(osc.harmonic(), amplitude=1.0), 9)
+6.283185307
+>>> round(analysis.limit_cycle(osc.van_der_pol(1.0)).amplitude, 4)
+2.0086
 """
 
 from oscillators.analysis.belt_cycle import StickSlipCycle, stick_slip_cycle

@@ -9,12 +9,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from oscillators.analysis.cycles.results import NoCycleError
+from oscillators.analysis.cycles import NoCycleError
 from oscillators.core import validate as val
 from oscillators.core.system import Trajectory
 from oscillators.models.friction.belt import BeltFriction
 
 __all__ = ["StickSlipCycle", "stick_slip_cycle"]
+
 
 @dataclass
 class StickSlipCycle:
@@ -42,6 +43,17 @@ class StickSlipCycle:
         the later passage through B if it stuck between A and B).
     transient : Trajectory
         From ``y0`` to the end of its first stick (arrival at C).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> c = osc.stick_slip_cycle(osc.stick_slip(), n_points=11)
+    >>> c.A, c.C, round(c.B[0], 6)                 # the sticky segment and the return point
+    ((-1.01, 0.5), (0.99, 0.5), -0.203631)
+    >>> round(c.slip_time, 4), round(c.stick_time, 4), c.period == c.slip_time + c.stick_time
+    (4.8714, 2.3873, True)
+    >>> c.orbit.modes[0], c.orbit.modes[-1], (float(c.orbit.x[0]), float(c.orbit.v[0]))
+    ('slip-', 'stick', (0.99, 0.5))
     """
 
     period: float
@@ -107,13 +119,13 @@ def stick_slip_cycle(
     n_points = val.integer("n_points", n_points, 2)
     C = system.detachment_point
     if C is None:
-        raise NoCycleError(system._forever_message())
+        raise NoCycleError(system.forever_message())
     A = (system.sticky_segment[0], system.v0)
 
     def after_stick(sw: tuple[float, str, str, float, float]) -> bool:
         return sw[1] == "stick"
 
-    cyc = system._run(C, t_max, rtol=rtol, atol=atol, stop=after_stick, mode="slip-")
+    cyc = system.run(C, t_max, rtol=rtol, atol=atol, stop=after_stick, mode="slip-")
     if not cyc.switches or cyc.switches[-1][1] != "stick":
         raise NoCycleError(f"the slip from C = ({C[0]:.6g}, {C[1]:g}) does not return to the "
                            f"sticky segment within t_max = {t_max:g}: no stick-slip cycle")
@@ -128,7 +140,7 @@ def stick_slip_cycle(
     y0a = val.state("y0", y0)
     if y0a.ndim != 1:
         raise ValueError("y0 must be one state (x0, v0)")
-    tr = system._run(y0a, t_max, rtol=rtol, atol=atol, stop=after_stick)
+    tr = system.run(y0a, t_max, rtol=rtol, atol=atol, stop=after_stick)
     first = next((sw for sw in tr.switches if sw[2] == "stick"), None)
     if first is None or tr.switches[-1][1] != "stick":
         raise NoCycleError(f"the motion from y0 = {tuple(map(float, y0a))} does not stick "
@@ -137,7 +149,7 @@ def stick_slip_cycle(
     reached = t_s if x_s >= B[0] else t_s + (B[0] - x_s) / system.v0
     return StickSlipCycle(
         period=period, stick_time=period - stick_in[0], slip_time=stick_in[0], A=A, B=B, C=C,
-        switches_per_cycle=len(cyc.switches), orbit=system._trajectory(cyc, n_points, None),
+        switches_per_cycle=len(cyc.switches), orbit=cyc.trajectory(system, n_points, None),
         y0=(float(y0a[0]), float(y0a[1])), first_stick_time=t_s, reached_time=reached,
-        transient=system._trajectory(tr, n_points, None),
+        transient=tr.trajectory(system, n_points, None),
     )

@@ -2,10 +2,11 @@
 
 A *family* is a callable ``p -> System`` (for example ``osc.rotating_hoop`` with the spin
 rate ``omega``, or ``osc.damped_pendulum`` with the damping ratio ``delta``).
-:func:`scan_equilibria` applies :func:`oscillators.fixed_points` at each parameter value;
-the result joins the points into *branches* of one type (a stable branch is drawn solid,
-an unstable one dashed by :func:`draw_equilibria`), follows the eigenvalues of one fixed
-point, and counts the points. :func:`critical_parameter` locates the parameter where the
+:func:`scan_equilibria` applies :func:`~oscillators.analysis.fixed_points.fixed_points` at
+each parameter value; the result joins the points into *branches* of one type (a stable
+branch is drawn solid, an unstable one dashed by
+:func:`oscillators.figures.draw_equilibria`), follows the eigenvalues of one fixed point,
+and counts the points. :func:`critical_parameter` locates the parameter where the
 determinant (a branch point) or the discriminant (node <-> focus) of the Jacobian at a
 persisting fixed point vanishes, and :func:`classify_bifurcation` names the local
 bifurcation there by counting the fixed points nearby on either side.
@@ -57,9 +58,17 @@ class Branch:
     parameter, x : ndarray
         The parameter values and the positions of the fixed point (same length).
     kind : str
-        The type, as :attr:`oscillators.FixedPoint.kind` (``"centre"``, ``"saddle"``, ...).
+        The type, as :attr:`oscillators.analysis.FixedPoint.kind` (``"centre"``, ...).
     stable : bool
         Stability of the points (centres of conservative systems count as stable).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import scan_equilibria
+    >>> side = scan_equilibria(osc.rotating_hoop, [1.5, 2.0], (0.5, 3.0)).branches()
+    >>> [(b.kind, b.stable, b.parameter.tolist(), b.x.round(6).tolist()) for b in side]
+    [('centre', True, [1.5, 2.0], [1.110242, 1.318116])]
     """
 
     parameter: Array
@@ -82,6 +91,16 @@ class EquilibriumScan:
         The x range searched.
     name : str
         The parameter's name (for axis labels).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import scan_equilibria
+    >>> scan = scan_equilibria(osc.rotating_hoop, [0.5, 1.5, 2.0], (-3.0, 3.0), name="omega")
+    >>> scan.count().tolist(), [p.kind for p in scan.at(1.6)]
+    ([1, 3, 3], ['centre', 'saddle', 'centre'])
+    >>> scan.eigenvalues(0.0)[0].round(6).tolist()           # the bottom, a centre at 0.5
+    [-0.866025j, 0.866025j]
     """
 
     parameter: Array
@@ -143,7 +162,8 @@ class EquilibriumScan:
             done += [br for j, br in enumerate(open_) if j not in taken]
             open_ = continued
         done += open_
-        out = [Branch(np.array(b[2]), np.array(b[3]), b[0], bool(b[1])) for b in done]
+        out = [Branch(parameter=np.array(b[2]), x=np.array(b[3]), kind=b[0], stable=bool(b[1]))
+               for b in done]
         return sorted(out, key=lambda b: (b.parameter[0], b.x[0]))
 
 
@@ -199,7 +219,7 @@ def scan_equilibria(
     if not hi > lo:
         raise ValueError(f"region must be increasing, got {region!r}")
     pts = tuple(tuple(fixed_points(_system(family, p), (lo, hi), n=n)) for p in vals)
-    return EquilibriumScan(vals, pts, (lo, hi), str(name))
+    return EquilibriumScan(parameter=vals, points=pts, region=(lo, hi), name=str(name))
 
 
 def _jacobian_measure(family: Family, x: float, quantity: str) -> Callable[[float], float]:
@@ -280,6 +300,14 @@ class LocalBifurcation:
         The critical parameter.
     below, above : tuple of FixedPoint
         The fixed points near ``x`` just below and just above it.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import classify_bifurcation
+    >>> r = classify_bifurcation(osc.rotating_hoop, 1.0, x=0.0)
+    >>> r.kind, r.parameter, len(r.below), len(r.above)
+    ('supercritical pitchfork', 1.0, 1, 3)
     """
 
     kind: str
@@ -359,4 +387,5 @@ def classify_bifurcation(
     region = (x - window, x + window)
     below = tuple(fixed_points(_system(family, critical - step), region, n=n))
     above = tuple(fixed_points(_system(family, critical + step), region, n=n))
-    return LocalBifurcation(_name(below, above, x), critical, below, above)
+    return LocalBifurcation(kind=_name(below, above, x), parameter=critical, below=below,
+                            above=above)

@@ -10,6 +10,8 @@ integral of the form ``M(x) v^2/2 + U(x)`` (a point mass on a curve, textbook Ex
 * :func:`critical_points` and :func:`separatrix_energy`: the extrema of ``U`` and the
   energy of the separatrix that bounds the closed orbits around a well.
 
+The search outwards from the bottom of a well is :mod:`oscillators.analysis.wells`.
+
 Examples
 --------
 >>> import oscillators as osc
@@ -22,12 +24,13 @@ Examples
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import brentq
 
+from oscillators.analysis.wells import Fn, first_top, first_wall, search_reach
 from oscillators.core import validate as val
 from oscillators.core.system import System
 
@@ -42,13 +45,6 @@ __all__ = [
 ]
 
 Array = np.ndarray
-
-Fn = Callable[[float], float]
-
-_CHUNK = 256  # samples per chunk when walking outwards from the bottom of a well
-
-_REACH = 1e6  # how far (in units of the coordinate) a well is searched for a wall
-
 
 # -- the energy ½ M(x) v² + U(x) ------------------------------------------------------------------
 def energy_form(system: System) -> tuple[Callable[[Array], Array], Callable[[Array], Array]]:
@@ -94,70 +90,16 @@ def _dudx(system: System, mass: Callable, x: float) -> float:
     return float(-mass(x) * system.accel(np.asarray(x), np.asarray(0.0)))
 
 
-def _scalar(fn: Callable) -> Fn:
+def scalar_function(fn: Callable) -> Fn:
+    """``fn`` as a function of one float returning a float."""
     return lambda x: float(fn(np.asarray(x, float)))
 
 
-def _conservative(system: System) -> None:
+def require_conservative(system: System) -> None:
+    """Raise ``ValueError`` unless ``system`` is a System with ``conservative = True``."""
     val.system("system", system)
     if not system.conservative:
         raise ValueError(f"system {system.name!r} is not conservative (system.conservative)")
-
-
-# -- walking out of a well -------------------------------------------------------------------------
-def _reach(system: System) -> float:
-    return 2 * math.pi if system.angle else _REACH
-
-
-def _samples(u: Fn, start: float, sign: int, reach: float) -> Iterator[tuple[float, float]]:
-    """``(d, U(start + sign d))`` for d = 0, then chunks of doubling length up to ``reach``."""
-    yield 0.0, u(start)
-    lo, length = 0.0, 1.0
-    while lo < reach:
-        for d in np.linspace(lo, min(lo + length, reach), _CHUNK + 1)[1:]:
-            with np.errstate(all="ignore"):
-                ud = u(start + sign * d)
-            if np.isnan(ud):
-                raise ValueError(f"the potential is not finite at x = {start + sign * d}")
-            yield float(d), ud
-        lo, length = min(lo + length, reach), 2 * length
-
-
-def _local_top(u: Fn, start: float, sign: int, window: list) -> tuple[float, float] | None:
-    """Refine a sampled local maximum of U: ``(d, U)`` at the top, or None."""
-    (d0, u0), (_, u1), (d2, u2) = window
-    if not (u1 > u0 and u1 >= u2):
-        return None
-    top = minimize_scalar(
-        lambda t: -u(start + sign * t), bounds=(d0, d2), method="bounded", options={"xatol": 1e-13}
-    )
-    return float(top.x), float(-top.fun)
-
-
-def _wall(u: Fn, energy: float, start: float, sign: int, reach: float) -> tuple[float, bool]:
-    """Distance from ``start`` (in direction ``sign``) to the first point with ``U = energy``.
-
-    Returns ``(d, at_top)``; ``at_top`` is True when that point is (numerically) a maximum of
-    ``U`` (the energy of a separatrix); ``d`` is inf if there is no wall within ``reach``.
-    A sampled local maximum is refined, so that a barrier narrower than the sampling still
-    counts as a wall.
-    """
-
-    def gap(t: float) -> float:
-        return u(start + sign * t) - energy
-
-    tol = 1e-13 * max(1.0, abs(energy))
-    window: list[tuple[float, float]] = []
-    for d, ud in _samples(u, start, sign, reach):
-        if window and not ud < energy:
-            return brentq(gap, window[-1][0], d, xtol=1e-15, rtol=1e-15), False
-        window = [*window[-2:], (d, ud)]
-        top = _local_top(u, start, sign, window) if len(window) == 3 else None
-        if top is not None and top[1] >= energy - tol:
-            if top[1] - energy <= tol:
-                return top[0], True
-            return brentq(gap, window[1][0], top[0], xtol=1e-15, rtol=1e-15), False
-    return math.inf, False
 
 
 def turning_points(system: System, energy: float, around: float = 0.0) -> tuple[float, float]:
@@ -179,15 +121,15 @@ def turning_points(system: System, energy: float, around: float = 0.0) -> tuple[
     >>> round(xm, 4), round(xM, 12)
     (-1.0718, 1.0)
     """
-    _conservative(system)
+    require_conservative(system)
     energy, around = val.finite("energy", energy), val.finite("around", around)
     mass, pot = energy_form(system)
-    u = _scalar(pot)
+    u = scalar_function(pot)
     if not u(around) < energy:
         raise ValueError(f"energy must exceed U(around) = {u(around):.12g}, got {energy!r}")
     out = []
     for sign in (-1, 1):
-        d, at_top = _wall(u, energy, around, sign, _reach(system))
+        d, at_top = first_wall(u, energy, around, sign, search_reach(system))
         if math.isinf(d):
             raise ValueError(
                 f"energy = {energy!r} gives no closed orbit around x = {around}: "
@@ -201,7 +143,6 @@ def turning_points(system: System, energy: float, around: float = 0.0) -> tuple[
             )
         out.append(xt)
     return out[0], out[1]
-
 
 
 # -- phase curves and the critical energies --------------------------------------------------
@@ -220,6 +161,16 @@ class PhaseCurve:
         The energy level.
     closed : bool
         True for a closed orbit between the turning points ``x[0]`` and ``x[-1]``.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import phase_curve
+    >>> c = phase_curve(osc.harmonic(), 0.5, n=5, xlim=(-2.0, 2.0))   # the circle of radius 1
+    >>> c.closed, c.x.tolist()
+    (False, [-2.0, -1.0, 0.0, 1.0, 2.0])
+    >>> c.upper.tolist(), (c.lower == -c.upper)[1:4].tolist()        # NaN where U(x) > E
+    ([nan, 0.0, 1.0, 0.0, nan], [True, True, True])
     """
 
     x: Array
@@ -287,7 +238,24 @@ def phase_curve(
 
 @dataclass
 class CriticalPoint:
-    """A stationary point of the potential: ``kind`` is ``"centre"`` (minimum) or ``"saddle"``."""
+    """A stationary point of the potential ``U`` (see :func:`critical_points`).
+
+    Attributes
+    ----------
+    x : float
+        Where ``U'(x) = 0``.
+    energy : float
+        ``U(x)``, the energy of the equilibrium.
+    kind : str
+        ``"centre"`` (a minimum of ``U``) or ``"saddle"`` (a maximum).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import critical_points
+    >>> [(round(p.x, 12), p.energy, p.kind) for p in critical_points(osc.pendulum(), (-4, 4))]
+    [(-3.14159265359, 2.0, 'saddle'), (0.0, 0.0, 'centre'), (3.14159265359, 2.0, 'saddle')]
+    """
 
     x: float
     energy: float
@@ -355,25 +323,12 @@ def separatrix_energy(system: System, around: float = 0.0) -> float:
     >>> separatrix_energy(osc.duffing(1.0))
     inf
     """
-    _conservative(system)
+    require_conservative(system)
     around = val.finite("around", around)
-    u = _scalar(energy_form(system)[1])
+    u = scalar_function(energy_form(system)[1])
     tops = []
     for sign in (-1, 1):
-        top = _first_top(u, around, sign, _reach(system))
+        top = first_top(u, around, sign, search_reach(system))
         if top is not None:
             tops.append(top)
     return min(tops) if tops else math.inf
-
-
-def _first_top(u: Fn, start: float, sign: int, reach: float) -> float | None:
-    """Value of the first local maximum of ``U`` beyond ``start`` in direction ``sign``."""
-    window: list[tuple[float, float]] = []
-    for d, ud in _samples(u, start, sign, reach):
-        if np.isinf(ud):
-            return None
-        window = [*window[-2:], (d, ud)]
-        top = _local_top(u, start, sign, window) if len(window) == 3 else None
-        if top is not None:
-            return top[1]
-    return None

@@ -50,6 +50,16 @@ class TurnEnergy:
         non-conservative force along the turn (the right side of Eq. (5.23)).
     t, x, v : ndarray
         Samples of the arc, ``t`` from 0 to ``time``.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import energy_per_turn
+    >>> turn = energy_per_turn(osc.van_der_pol(0.1), 1.0, n_points=5)    # inside the cycle
+    >>> turn.gains, round(turn.a1, 6), round(turn.delta_E, 6), round(turn.work, 6)
+    (True, 1.239678, 0.2684, 0.2684)
+    >>> turn.t.shape, float(turn.x[0]), float(turn.v[0])
+    ((5,), 1.0, 0.0)
     """
 
     a0: float
@@ -187,6 +197,17 @@ class TrappingRegion:
     ----------
     inner, outer : TurnEnergy
         The turn that gains energy (``inner.a1 > inner.a0``) and the one that loses it.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import trapping_region
+    >>> region = trapping_region(osc.van_der_pol(0.3), 0.5, 3.0)
+    >>> region.inner.gains, region.outer.gains, region.traps
+    (True, False, True)
+    >>> x, v = region.boundary("inner")                     # closed along the x axis
+    >>> (float(x[0]), float(v[0])) == (float(x[-1]), float(v[-1])) == (0.5, 0.0)
+    True
     """
 
     inner: TurnEnergy
@@ -244,5 +265,5 @@ def trapping_region(
     outer = val.finite("outer", outer)
     if not outer > inner:
         raise ValueError(f"outer must be > inner = {inner:g}, got {outer!r}")
-    return TrappingRegion(energy_per_turn(system, inner, center=center, rtol=rtol),
-                          energy_per_turn(system, outer, center=center, rtol=rtol))
+    return TrappingRegion(inner=energy_per_turn(system, inner, center=center, rtol=rtol),
+                          outer=energy_per_turn(system, outer, center=center, rtol=rtol))

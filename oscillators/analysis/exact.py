@@ -90,6 +90,15 @@ class DuffingSolution:
         Frequency scale and elliptic parameter of textbook Eq. (5.13).
     period : float
         ``4 K(m) / b``.
+
+    Examples
+    --------
+    >>> from oscillators.analysis import duffing_exact
+    >>> s = duffing_exact(0.5, 1.0)
+    >>> [round(float(x), 12) + 0.0 for x in s.x([0.0, s.period / 4, s.period / 2])]
+    [1.0, 0.0, -1.0]
+    >>> round(float(s.v(s.period / 4)) ** 2 / 2, 12)        # the energy a^2/2 + eps a^4/4
+    0.625
     """
 
     eps: float
@@ -168,6 +177,25 @@ class PendulumSolution:
 
     With ``k = sin(theta0/2)``, ``m = k^2`` and ``w = K(m) + omega0 t``:
     ``sin(phi/2) = k sn(w | m)`` and ``phi' = 2 k omega0 cn(w | m)``.
+
+    Attributes
+    ----------
+    theta0, omega0 : float
+        Amplitude (radians) and small-amplitude angular frequency.
+    m : float
+        Elliptic parameter ``sin^2(theta0/2)``.
+    period : float
+        ``4 K(m) / omega0``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oscillators.analysis import pendulum_exact
+    >>> s = pendulum_exact(np.pi / 2)
+    >>> round(s.m, 12), round(s.period, 6)
+    (0.5, 7.416299)
+    >>> round(float(s.x(s.period / 4)), 12) + 0.0, round(float(s.v(s.period / 4)), 12)
+    (0.0, -1.414213562373)
     """
 
     theta0: float
@@ -228,6 +256,16 @@ class LinearDampedSolution:
         ``"undamped"``, ``"underdamped"``, ``"critical"`` or ``"overdamped"``.
     nu : float
         Damped frequency ``sqrt(1 - delta^2)`` (0 unless underdamped).
+
+    Examples
+    --------
+    >>> import math
+    >>> from oscillators.analysis import linear_damped_exact
+    >>> s = linear_damped_exact(1.0)                 # critical: x = (1 + t) e^{-t}
+    >>> s.regime, s.nu, math.isclose(float(s.x(1.0)), 2 / math.e, rel_tol=1e-15)
+    ('critical', 0.0, True)
+    >>> linear_damped_exact(2.0).regime, float(linear_damped_exact(2.0).v(0.0))
+    ('overdamped', 0.0)
     """
 
     delta: float

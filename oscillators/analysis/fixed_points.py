@@ -61,6 +61,16 @@ class FixedPoint:
         (Lyapunov stable); False otherwise.
     note : str
         A caveat, e.g. that a linear centre of a non-conservative system may be a weak focus.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import linearise
+    >>> p = linearise(osc.van_der_pol(0.1), 0.0)
+    >>> (p.x, p.v), p.jacobian.tolist(), p.kind, p.stable
+    ((0.0, 0.0), [[0.0, 1.0], [-1.0, 0.1]], 'unstable focus', False)
+    >>> [complex(round(e.real, 6), round(e.imag, 6)) for e in p.eigenvalues]
+    [(0.05+0.998749j), (0.05-0.998749j)]
     """
 
     x: float
@@ -156,7 +166,8 @@ def linearise(system: System, x: float, v: float = 0.0) -> FixedPoint:
         note = "linear centre of a non-conservative system: the nonlinear terms decide"
     elif kind == "degenerate":
         note = "zero eigenvalue: the linearisation does not decide the type"
-    return FixedPoint(float(x), float(v), j, w, vecs, kind, bool(stable), note)
+    return FixedPoint(x=float(x), v=float(v), jacobian=j, eigenvalues=w, eigenvectors=vecs,
+                      kind=kind, stable=bool(stable), note=note)
 
 
 def _axis_roots(g: Callable, lo: float, hi: float, n: int) -> list[float]:

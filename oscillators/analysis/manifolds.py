@@ -54,6 +54,18 @@ class Separatrices:
     unstable : tuple of two (x, v) pairs
         The branches that leave the saddle, in forward time (the first point is next to
         the saddle).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import oscillators as osc
+    >>> from oscillators.analysis import separatrices
+    >>> s = separatrices(osc.pendulum(), np.pi, t_end=8.0, n_points=51)
+    >>> s.saddle.kind, [round(float(e), 12) for e in np.sort(s.saddle.eigenvalues.real)]
+    ('saddle', [-1.0, 1.0])
+    >>> (xu, vu), (xs, vs) = s.unstable[0], s.stable[0]
+    >>> bool(np.hypot(xu[0] - np.pi, vu[0]) < 1e-5), bool(np.hypot(xs[-1] - np.pi, vs[-1]) < 1e-5)
+    (True, True)
     """
 
     saddle: FixedPoint
@@ -84,8 +96,8 @@ def _reversed(system: System) -> System:
             return dfdx, -np.asarray(dfdv, float)
 
     return System(
-        f"{system.name} (time reversed)",
-        accel,
+        name=f"{system.name} (time reversed)",
+        accel=accel,
         params=dict(system.params),
         jac=rjac,
         stiffness=system.stiffness,
@@ -100,7 +112,7 @@ def _leave(box: tuple[tuple[float, float], tuple[float, float]], sign: float) ->
     def outside(t: float, x: float, v: float) -> float:
         return min(x - x0, x1 - x, sign * v - v0, v1 - sign * v)
 
-    return Event("leave", outside, direction=-1.0, terminal=True)
+    return Event(name="leave", fn=outside, direction=-1.0, terminal=True)
 
 
 def _box(bounds: object, x: float) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -182,4 +194,4 @@ def separatrices(
                 vs = np.append(vs, tr.event_states["leave"][0, 1])
             curves[name].append((xs, vs) if sign > 0 else (xs[::-1], -vs[::-1]))
     st, un = curves["stable"], curves["unstable"]
-    return Separatrices(saddle, (st[0], st[1]), (un[0], un[1]))
+    return Separatrices(saddle=saddle, stable=(st[0], st[1]), unstable=(un[0], un[1]))

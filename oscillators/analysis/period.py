@@ -22,7 +22,12 @@ import numpy as np
 from scipy.integrate import quad
 from scipy.optimize import minimize_scalar
 
-from oscillators.analysis.energy import _conservative, _scalar, energy_form, turning_points
+from oscillators.analysis.energy import (
+    energy_form,
+    require_conservative,
+    scalar_function,
+    turning_points,
+)
 from oscillators.core import validate as val
 from oscillators.core.system import System
 
@@ -110,7 +115,7 @@ def period(
     >>> round(period(osc.quadratic(0.1), amplitude=1.0), 3)     # textbook Exercise 5.3
     6.312
     """
-    _conservative(system)
+    require_conservative(system)
     centre = val.finite("centre", centre)
     given = [
         k for k, g in (("amplitude", amplitude), ("energy", energy), ("x0", x0)) if g is not None
@@ -118,7 +123,7 @@ def period(
     if len(given) != 1:
         raise ValueError(f"give exactly one of amplitude, energy, x0; got {given or 'none'}")
     mass, pot = energy_form(system)
-    u = _scalar(pot)
+    u = scalar_function(pot)
     if energy is not None:
         x_m, x_M = turning_points(system, energy, around=centre)
     else:

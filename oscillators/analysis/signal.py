@@ -23,6 +23,7 @@ from oscillators.core.system import System
 
 __all__ = ["measured_frequency"]
 
+
 def measured_frequency(
     system: System, y0: Sequence[float] = (1.0, 0.0), cycles: int = 10
 ) -> float:
@@ -53,7 +54,7 @@ def measured_frequency(
     if y0.ndim != 1:
         raise ValueError("y0 must be a single state (x0, v0)")
     wanted = cycles + 1
-    up = Event("up", lambda t, x, v: x, direction=1.0, terminal=wanted)
+    up = Event(name="up", fn=lambda t, x, v: x, direction=1.0, terminal=wanted)
     t_end = 16 * math.pi * (cycles + 2)  # allows frequencies down to about 1/8
     tr = simulate(system, y0, t_end, events=up, n_points=2, rtol=1e-12, atol=1e-30)
     ups = tr.events["up"]

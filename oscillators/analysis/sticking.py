@@ -24,6 +24,7 @@ from oscillators.models.friction.belt import BeltFriction
 
 __all__ = ["stick_intervals", "sticky_set"]
 
+
 def stick_intervals(trajectory: Trajectory) -> list[tuple[float, float]]:
     """The time intervals ``(t_start, t_end)`` a hybrid trajectory spends sticking.
 

@@ -1,9 +1,27 @@
-"""Perturbation methods: Lindstedt-Poincare, the variational route,
-averaging, relaxation oscillations, and how accurate their truncations are.
+"""Perturbation methods and how accurate their truncations are.
+
+- :mod:`.lindstedt` and :mod:`.variational`: the periodic solution of
+  ``x'' + x + eps g(x) = 0`` as a series, by Lindstedt-Poincare and by the action;
+- :mod:`.exact_series`, :mod:`.euler_lagrange`: the series of the exact Duffing solution,
+  the equation of motion from a Lagrange function;
+- :mod:`.averaging` (with the means, the amplitude law and the cycles of the averaged
+  equations in their own modules): ``x'' + x = eps f(x, x')`` for small ``eps``;
+- :mod:`.relaxation`, :mod:`.waveform`: the slow-fast limit for large ``mu``;
+- :mod:`.accuracy`, :mod:`.cycle_family`, :mod:`.envelope`: the truncations against
+  exact or numerical solutions.
+
+Examples
+--------
+>>> from oscillators import asymptotics
+>>> asymptotics.lindstedt("x**3", 1).omega
+3*a**2*epsilon/8 + 1
+>>> round(asymptotics.averaging("(1 - x**2)*v").cycles[0].amplitude, 9)
+2.0
 """
 
 from oscillators.asymptotics.accuracy import ErrorGrowth, duffing_error_growth
-from oscillators.asymptotics.averaging import AveragingResult, CycleAmplitude, CycleList, averaging
+from oscillators.asymptotics.averaged_cycles import CycleAmplitude
+from oscillators.asymptotics.averaging import AveragingResult, averaging
 from oscillators.asymptotics.cycle_family import (
     SMALL_MU_MAX,
     CycleFamily,
@@ -44,7 +62,6 @@ __all__ = [
     "CnAnsatz",
     "CycleAmplitude",
     "CycleFamily",
-    "CycleList",
     "EnvelopeComparison",
     "ErrorGrowth",
     "LindstedtResult",

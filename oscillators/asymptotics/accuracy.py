@@ -28,6 +28,7 @@ from oscillators.core import validate as val
 
 __all__ = ["ErrorGrowth", "duffing_error_growth"]
 
+
 @dataclass(frozen=True)
 class ErrorGrowth:
     """Exact and approximate solutions side by side, and their difference.
@@ -51,6 +52,15 @@ class ErrorGrowth:
     drift_time : float
         ``1/|frequency_error|``: the time after which the phase error is one radian
         (``inf`` if the frequencies agree to rounding).
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import duffing_error_growth
+    >>> g = duffing_error_growth(0.1, 1.0, order=0, t_end=20.0, n_points=201)   # a cos t
+    >>> g.t.shape, float(g.error[0]), round(g.frequency_error, 6), round(g.drift_time, 3)
+    ((201,), 0.0, -0.036717, 27.235)
+    >>> round(g.at(10.0), 4), round(g.time_to(0.1), 6)
+    (0.2817, 3.9)
     """
 
     eps: float
@@ -94,6 +104,19 @@ def duffing_error_growth(
         Length of the comparison, > 0.
     n_points : int
         Number of samples (>= 100).
+
+    Returns
+    -------
+    ErrorGrowth
+
+    Examples
+    --------
+    >>> g0 = duffing_error_growth(0.1, 1.0, order=0, t_end=20.0, n_points=201)
+    >>> g1 = duffing_error_growth(0.1, 1.0, order=1, t_end=20.0, n_points=201)
+    >>> round(float(g0.envelope[-1]), 3), round(float(g1.envelope[-1]), 4)   # order 1 drifts less
+    (0.714, 0.0152)
+    >>> round(g1.drift_time)                 # Delta omega = O(eps**2)
+    1277
     """
     eps = val.finite("eps", eps)
     a = val.positive("a", a)

@@ -5,7 +5,8 @@
   a chapter can set the asymptotic formulas of textbook Sec. 5.4 against the exact cycles;
 * :func:`vdp_period_series` is the small-``mu`` expansion of van der Pol's period,
   ``T/2pi = 1 + mu**2/16 - 5 mu**4/3072`` (Lindstedt-Poincare to fourth order; the
-  large-``mu`` side is :meth:`RelaxationResult.period`).
+  large-``mu`` side is
+  :meth:`~oscillators.asymptotics.relaxation.RelaxationResult.period`).
 
 Examples
 --------
@@ -27,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from oscillators.analysis.cycles.finder import limit_cycle
+from oscillators.analysis.cycles import limit_cycle
 from oscillators.asymptotics.relaxation import AsymptoticRangeWarning
 from oscillators.core import validate as val
 from oscillators.core.system import System
@@ -58,6 +59,18 @@ class CycleFamily:
         The smallest ``x`` on the cycle (``-amplitude`` for odd-symmetric systems).
     name : str
         The parameter's name, for labels.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.asymptotics import cycle_family, vdp_period_series
+    >>> fam = cycle_family(osc.van_der_pol, [0.1, 0.5])
+    >>> fam.name, fam.parameter.tolist(), bool((fam.x_min == -fam.amplitude).all())
+    ('mu', [0.1, 0.5], True)
+    >>> [f"{e:.1e}" for e in fam.relative_error(vdp_period_series(fam.parameter))]
+    ['4.9e-10', '7.1e-06']
+    >>> fam.relative_error(2.0, of="amplitude").round(5).tolist()      # the amplitude -> 2
+    [-5e-05, -0.00124]
     """
 
     parameter: Array

@@ -2,7 +2,10 @@
 
 :func:`envelope_comparison` integrates ``x'' + x = eps*f(x, x')`` from ``(a0, 0)`` and
 compares the maxima of ``x(t)`` with the envelope ``a(eps*t)`` that the averaged equation
-``da/deta = A(a)`` predicts (textbook Sec. 5.4): the deviation is ``O(eps)``.
+``da/deta = A(a)`` predicts (textbook Sec. 5.4): the deviation is ``O(eps)``. The module
+holds that function and its result, :class:`EnvelopeComparison`. ``f`` is read once, by
+:func:`~oscillators.asymptotics.averaging.averaging`; the simulated system is built from
+what it read.
 
 Examples
 --------
@@ -21,6 +24,7 @@ import numpy as np
 from oscillators.asymptotics.averaging import AveragingResult, averaging
 from oscillators.core import validate as val
 from oscillators.core.simulate import simulate
+from oscillators.core.system import System
 from oscillators.models.self_excited import weakly_nonlinear
 
 __all__ = ["EnvelopeComparison", "envelope_comparison"]
@@ -48,6 +52,12 @@ class EnvelopeComparison:
         ``max |peaks - peak_envelope|``; first-order averaging makes it ``O(eps)``.
     averaged : AveragingResult
         The amplitude and frequency equations that were used.
+
+    Examples
+    --------
+    >>> c = envelope_comparison("-v", 0.2, 1.5, 20.0)     # linear damping: a = a0 exp(-eta/2)
+    >>> c.averaged.a_eta, c.peaks.size == c.peak_envelope.size, bool(c.max_deviation < 1e-6)
+    (-a/2, True, True)
     """
 
     eps: float
@@ -85,6 +95,8 @@ def envelope_comparison(
     Examples
     --------
     >>> c = envelope_comparison("(1 - x**2)*v", 0.1, 4.0, 30.0)
+    >>> c.averaged.f                                  # f as read, once, by averaging
+    v*(1 - x**2)
     >>> round(float(c.envelope[-1]), 4), bool(c.max_deviation < 0.1)
     (2.0384, True)
     """
@@ -96,8 +108,8 @@ def envelope_comparison(
     if n_points is None:
         n_points = max(2001, int(40 * t_end))
     n_points = val.integer("n_points", n_points, low=2)
-    averaged = averaging(f)
-    system = weakly_nonlinear(averaged.f if averaged.f is not None else f, eps)
+    averaged = averaging(f)  # the one reading of f (text through the formula grammar)
+    system = weakly_nonlinear(_perturbation(f, averaged), eps)
     tr = simulate(system, (a0, 0.0), t_end, events="maximum", n_points=n_points)
     if not tr.success:
         raise ValueError(f"the simulation failed: {tr.message}")
@@ -110,3 +122,10 @@ def envelope_comparison(
         peaks=peaks, peak_envelope=peak_envelope,
         max_deviation=float(np.max(np.abs(peaks - peak_envelope))), averaged=averaged,
     )
+
+
+def _perturbation(f: Any, averaged: AveragingResult) -> Any:
+    """What ``averaging`` read from ``f``: its expression, else the callable ``f(x, v)``."""
+    if averaged.f is not None:
+        return averaged.f
+    return f.f if isinstance(f, System) else f

@@ -19,6 +19,7 @@ from sympy.calculus.euler import euler_equations
 
 __all__ = ["euler_lagrange"]
 
+
 def euler_lagrange(lagrangian: sympy.Expr, q: sympy.Function, t: sympy.Symbol) -> sympy.Expr:
     """The Lagrange equation ``d/dt ∂L/∂q' − ∂L/∂q`` (returned as an expression = 0).
 

@@ -38,12 +38,37 @@ __all__ = [
     "elliptic_k_series",
 ]
 
+
 def cos_power(n: int, tau: sympy.Symbol) -> sympy.Expr:
-    """``cos(tau)**n`` rewritten as a sum of ``cos(k*tau)`` (product-to-sum formulas)."""
+    """``cos(tau)**n`` rewritten as a sum of ``cos(k*tau)`` (product-to-sum formulas).
+
+    The product-to-sum rewriting is repeated until nothing changes: from ``n = 4`` on one
+    pass leaves powers of ``cos(2*tau)`` behind.
+
+    Parameters
+    ----------
+    n : int
+        The power, >= 0.
+    tau : sympy.Symbol
+        The argument.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> from oscillators.asymptotics import cos_power
+    >>> tau = sympy.Symbol("tau")
+    >>> cos_power(3, tau)                  # the resonant cos(tau) of Duffing's x0**3
+    3*cos(tau)/4 + cos(3*tau)/4
+    >>> cos_power(4, tau)
+    cos(2*tau)/2 + cos(4*tau)/8 + 3/8
+    """
     n = val.integer("n", n, low=0)
     if not isinstance(tau, sympy.Symbol):
         raise ValueError(f"tau must be a SymPy symbol, got {tau!r}")
-    return sympy.expand(TR8(sympy.cos(tau) ** n))
+    expr = sympy.expand(TR8(sympy.cos(tau) ** n))
+    while (again := sympy.expand(TR8(expr))) != expr:
+        expr = again
+    return expr
 
 
 @dataclass(frozen=True)
@@ -58,6 +83,18 @@ class CnAnsatz:
         The coefficients of ``cn`` and ``cn³`` in the residual (both must vanish).
     b2, m : sympy expressions
         The solution: ``b² = 1 + εa²`` and ``m = εa²/(2(1 + εa²))`` (textbook Eq. (5.13)).
+
+    Examples
+    --------
+    >>> import sympy
+    >>> from oscillators.asymptotics import duffing_cn_ansatz
+    >>> from oscillators.core.symbols import M
+    >>> r = duffing_cn_ansatz()
+    >>> r.equations                         # the coefficients of cn and cn**3
+    (2*a*b**2*m - a*b**2 + a, a**3*eps - 2*a*b**2*m)
+    >>> b = sympy.Symbol("b")
+    >>> [sympy.simplify(eq.subs({b**2: r.b2, M: r.m})) for eq in r.equations]
+    [0, 0]
     """
 
     residual: sympy.Expr
@@ -72,9 +109,19 @@ def duffing_cn_ansatz() -> CnAnsatz:
     Uses only the identities ``sn² + cn² = 1``, ``dn² = 1 − m sn²``, ``cn' = −sn dn``,
     ``sn' = cn dn`` and ``dn' = −m sn cn`` (so that ``x`` and ``x''`` are polynomials in
     ``cn``).
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import duffing_cn_ansatz
+    >>> r = duffing_cn_ansatz()
+    >>> r.residual
+    c**3*(a**3*eps - 2*a*b**2*m) + c*(2*a*b**2*m - a*b**2 + a)
+    >>> r.b2, r.m                           # textbook Eq. (5.13)
+    (a**2*eps + 1, a**2*eps/(2*(a**2*eps + 1)))
     """
     b, c, s, d = sympy.symbols("b c s d")
     # derivatives with respect to u of (cn, sn, dn), applied to polynomials in c, s, d
+
     def du(expr: sympy.Expr) -> sympy.Expr:
         return (sympy.diff(expr, c) * (-s * d) + sympy.diff(expr, s) * (c * d)
                 + sympy.diff(expr, d) * (-m_ * s * c))

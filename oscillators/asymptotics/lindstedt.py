@@ -89,7 +89,7 @@ def _cs_second_derivative(s: CosSeries) -> CosSeries:
 # ---------------------------------------------------------------------------------------
 # The series
 # ---------------------------------------------------------------------------------------
-def _rational_coefficients(g: sp.Expr) -> list[Fraction]:
+def rational_coefficients(g: sp.Expr) -> list[Fraction]:
     """Coefficients c_p of g = sum c_p x**p as Fractions (ValueError if g is not one)."""
     if not g.is_polynomial(X):
         raise ValueError(f"g must be a polynomial in x, got {g}")
@@ -173,7 +173,17 @@ def _inverse_series(w: list[LPoly]) -> list[LPoly]:
 
 
 class LindstedtSymbols(NamedTuple):
-    """The SymPy symbols of a Lindstedt result: stretched time, amplitude, small parameter."""
+    """The SymPy symbols of a Lindstedt result: stretched time, amplitude, small parameter.
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import lindstedt
+    >>> tau, a, eps = lindstedt("x**3", 1).symbols
+    >>> tau, a, eps
+    (tau, a, epsilon)
+    >>> lindstedt("x**3", 1).omega.subs({a: 1, eps: 0.1})
+    1.03750000000000
+    """
 
     tau: sp.Symbol
     a: sp.Symbol
@@ -202,6 +212,17 @@ class LindstedtResult:
         ``[x_0, x_1, ...]``; ``x_k`` includes ``eps**k``.
     symbols : LindstedtSymbols
         ``(tau, a, eps)`` used in the expressions.
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import lindstedt
+    >>> r = lindstedt("x**3", 1)                          # Duffing, textbook Eq. (5.7)
+    >>> r.order, r.omega, r.period
+    (1, 3*a**2*epsilon/8 + 1, 2*pi*(-3*a**2*epsilon/8 + 1))
+    >>> r.x_terms[1]
+    -a**3*epsilon*cos(tau)/32 + a**3*epsilon*cos(3*tau)/32
+    >>> r.omega_at(0.1, 1.0), r.x_at(0.0, 0.1, 1.0)       # x(0) = a at every order
+    (1.0375, 1.0)
     """
 
     g: sp.Expr
@@ -310,7 +331,7 @@ def lindstedt(g: Any, order: int) -> LindstedtResult:
     if order > MAX_ORDER:
         raise ValueError(f"order must be an integer in [1, {MAX_ORDER}], got {order}")
     expr = to_expression(g, {"x": X}, "g")
-    coeffs = _rational_coefficients(expr)
+    coeffs = rational_coefficients(expr)
     w, y = _series(coeffs, order)
     inv = _inverse_series(w)
     omega_terms = [_lp_expr(wk) * EPS**k for k, wk in enumerate(w)]
@@ -328,7 +349,7 @@ def lindstedt(g: Any, order: int) -> LindstedtResult:
         period=period,
         x=sp.Add(*x_terms),
         x_terms=x_terms,
-        symbols=LindstedtSymbols(TAU, A, EPS),
+        symbols=LindstedtSymbols(tau=TAU, a=A, eps=EPS),
         _w=w,
         _inv=inv,
         _y=y,

@@ -55,7 +55,21 @@ MU_MIN_ASYMPTOTIC = 5.0
 
 
 class AsymptoticRangeWarning(UserWarning):
-    """An asymptotic formula was evaluated outside the range where it is accurate."""
+    """An asymptotic formula was evaluated outside the range where it is accurate.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from oscillators.asymptotics import AsymptoticRangeWarning, relaxation
+    >>> r = relaxation("x**2 - 1")
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("error", AsymptoticRangeWarning)
+    ...     try:
+    ...         r.period(2.0)                       # mu = 2 is far from large
+    ...     except AsymptoticRangeWarning as warning:
+    ...         print(warning)
+    the relaxation period is an expansion for large mu; mu = 2 < 5 is outside its range
+    """
 
 
 @dataclass(frozen=True)
@@ -68,6 +82,15 @@ class SlowBranch:
         Where the slow motion begins (a jump's landing point) and ends (a fold).
     duration : sympy.Expr
         Its length in slow time ``eta = t/mu``: ``S(end) - S(start)``.
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import relaxation
+    >>> upper, lower = relaxation("x**2 - 1").branches       # van der Pol
+    >>> upper
+    SlowBranch(start=2, end=1, duration=3/2 - log(2))
+    >>> lower.start, lower.end, lower.duration == upper.duration
+    (-2, -1, True)
     """
 
     start: sp.Expr
@@ -102,6 +125,17 @@ class RelaxationResult:
         ``d`` in ``T ~ c*mu + d*mu**(-1/3)``; ``3*alpha`` for van der Pol.
     airy_alpha : float
         ``alpha = |a_1|``, the first zero of Ai.
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import relaxation
+    >>> r = relaxation("x**2 - 1")                             # van der Pol
+    >>> r.slow_equation, r.fast_integral
+    (x/(1 - x**2), x**3/3 - x)
+    >>> r.fold_values, r.landing_values, r.amplitude
+    ((-1.0, 1.0), (2.0, -2.0), 2.0)
+    >>> round(r.correction_coefficient / r.airy_alpha, 12)     # Dorodnitsyn: d = 3 alpha
+    3.0
     """
 
     phi: sp.Expr
@@ -270,8 +304,8 @@ def relaxation(phi: Any) -> RelaxationResult:
         return value
 
     branches = (
-        SlowBranch(landing_low, high, duration(landing_low, high)),
-        SlowBranch(landing_high, low, duration(landing_high, low)),
+        SlowBranch(start=landing_low, end=high, duration=duration(landing_low, high)),
+        SlowBranch(start=landing_high, end=low, duration=duration(landing_high, low)),
     )
     c = sp.expand_log(sp.simplify(branches[0].duration + branches[1].duration), force=True)
     d = _fold_correction(expr, low, landing_low) + _fold_correction(expr, high, landing_high)

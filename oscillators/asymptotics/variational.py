@@ -28,7 +28,7 @@ from typing import Any
 
 import sympy as sp
 
-from oscillators.asymptotics.lindstedt import _rational_coefficients
+from oscillators.asymptotics.lindstedt import rational_coefficients
 from oscillators.core import validate as val
 from oscillators.core.formula import to_expression
 from oscillators.core.symbols import EPS, TAU, A, X
@@ -65,7 +65,7 @@ def action_integrand(g: Any) -> sp.Expr:
     -epsilon*x(tau)**4/4 + omega**2*Derivative(x(tau), tau)**2/2 - x(tau)**2/2
     """
     expr = to_expression(g, {"x": X}, "g")
-    _rational_coefficients(expr)
+    rational_coefficients(expr)
     xf = sp.Function("x")(TAU)
     potential = _potential(expr).subs(X, xf)
     return OMEGA**2 * sp.diff(xf, TAU) ** 2 / 2 - xf**2 / 2 - EPS * potential
@@ -124,6 +124,17 @@ class VariationalStep:
         The solved ``omega_k`` (contains ``eps**k``).
     x : sympy.Expr
         ``x_k(tau)`` with ``x_k(0) = x_k'(0) = 0`` (contains ``eps**k``).
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import variational
+    >>> step = variational("x**3", order=1).steps[0]        # textbook Sec. 5.1
+    >>> step.k, step.trial_x, step.trial_omega
+    (1, x_0(tau) + x_1(tau), omega_1 + 1)
+    >>> step.forcing
+    -a**3*epsilon*cos(3*tau)/4 + (-3*a**3*epsilon/4 + 2*a*omega_1)*cos(tau)
+    >>> step.omega, step.x
+    (3*a**2*epsilon/8, -a**3*epsilon*cos(tau)/32 + a**3*epsilon*cos(3*tau)/32)
     """
 
     k: int
@@ -154,6 +165,15 @@ class VariationalResult:
         ``[1, omega_1, ...]`` and ``[a cos(tau), x_1, ...]`` (each with its ``eps**k``).
     omega : sympy.Expr
         Their sum, ``1 + omega_1 + ...``.
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import variational
+    >>> r = variational("x**3", order=1)
+    >>> r.lagrangian
+    -epsilon*x(tau)**4/4 + omega**2*Derivative(x(tau), tau)**2/2 - x(tau)**2/2
+    >>> len(r.steps), r.omega, r.x_terms[0]
+    (1, 3*a**2*epsilon/8 + 1, a*cos(tau))
     """
 
     g: sp.Expr
@@ -274,7 +294,7 @@ def variational(g: Any, order: int = 2) -> VariationalResult:
     if order > MAX_ORDER:
         raise ValueError(f"order must be an integer in [1, {MAX_ORDER}], got {order}")
     expr = to_expression(g, {"x": X}, "g")
-    _rational_coefficients(expr)
+    rational_coefficients(expr)
     expr = sp.nsimplify(sp.expand(expr), rational=True)
     omegas: list[sp.Expr] = [sp.Integer(1)]
     xs: list[sp.Expr] = [A * sp.cos(TAU)]

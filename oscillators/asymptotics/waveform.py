@@ -45,6 +45,17 @@ class RelaxationWaveform:
         ``c`` in ``T ~ c*mu`` (the total slow time).
     jump_times : tuple of float
         The ``eta`` of the two jumps.
+
+    Examples
+    --------
+    >>> from oscillators.asymptotics import relaxation, relaxation_waveform
+    >>> w = relaxation_waveform(relaxation("x**2 - 1"), n=3)             # van der Pol
+    >>> w.x.tolist()                          # 2 -> 1, jump to -2, -2 -> -1, jump back to 2
+    [2.0, 1.5, 1.0, -2.0, -1.5, -1.0, 2.0]
+    >>> round(w.period_coefficient, 6), [round(t, 6) for t in w.jump_times]   # 3 - 2 ln 2
+    (1.613706, [0.806853, 1.613706])
+    >>> bool(abs(w.eta[3] - w.eta[2]) < 1e-12)             # a jump takes no slow time
+    True
     """
 
     eta: Array

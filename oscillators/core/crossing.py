@@ -162,7 +162,8 @@ def integrate_to_crossing(
             if dense:
                 interpolants.append(step_sol)
                 sol = OdeSolution(ts, interpolants, alt_segment=method in ("BDF", "LSODA"))
-            return Crossing(np.array(ts), np.column_stack(ys), sol, t_c, y_c, solver.nfev)
+            return Crossing(t=np.array(ts), y=np.column_stack(ys), sol=sol, t_cross=t_c,
+                            y_cross=y_c, nfev=solver.nfev)
         if escaped is not None and escaped(y):
             raise IntegrationStopped("escaped", f"escaped at t = {t:.6g}")
         if solver.status == "finished":

@@ -24,6 +24,7 @@ from oscillators.core import validate as val
 
 __all__ = ["Event", "as_events", "section"]
 
+
 @dataclass(frozen=True)
 class Event:
     """An event ``fn(t, x, v) = 0`` to locate along a trajectory.
@@ -41,7 +42,7 @@ class Event:
 
     Examples
     --------
-    >>> e = Event("x = 1", lambda t, x, v: x - 1.0, direction=1)
+    >>> e = Event(name="x = 1", fn=lambda t, x, v: x - 1.0, direction=1)
     >>> e.fn(0.0, 1.0, 0.0)
     0.0
     """
@@ -73,18 +74,20 @@ def section(value: float = 0.0, direction: float = 1.0, *, on: str = "x") -> Eve
     if direction not in (-1, 0, 1):
         raise ValueError(f"direction must be -1, 0 or 1, got {direction!r}")
     if on == "x":
-        return Event(f"section x={value:g}", lambda t, x, v: x - value, float(direction))
+        return Event(name=f"section x={value:g}", fn=lambda t, x, v: x - value,
+                     direction=float(direction))
     if on == "v":
-        return Event(f"section v={value:g}", lambda t, x, v: v - value, float(direction))
+        return Event(name=f"section v={value:g}", fn=lambda t, x, v: v - value,
+                     direction=float(direction))
     raise ValueError(f"on must be 'x' or 'v', got {on!r}")
 
 
 _NAMED = {
-    "turning": Event("turning", lambda t, x, v: v, 0.0),
-    "maximum": Event("maximum", lambda t, x, v: v, -1.0),
-    "minimum": Event("minimum", lambda t, x, v: v, 1.0),
-    "section": Event("section", lambda t, x, v: x, 1.0),
-    "zero": Event("zero", lambda t, x, v: x, 0.0),
+    "turning": Event(name="turning", fn=lambda t, x, v: v, direction=0.0),
+    "maximum": Event(name="maximum", fn=lambda t, x, v: v, direction=-1.0),
+    "minimum": Event(name="minimum", fn=lambda t, x, v: v, direction=1.0),
+    "section": Event(name="section", fn=lambda t, x, v: x, direction=1.0),
+    "zero": Event(name="zero", fn=lambda t, x, v: x, direction=0.0),
 }
 
 
@@ -97,10 +100,10 @@ def _as_event(spec: Any) -> Event:
         return _NAMED[spec]
     if callable(spec):
         return Event(
-            getattr(spec, "__name__", "event"),
-            spec,
-            float(getattr(spec, "direction", 0.0)),
-            getattr(spec, "terminal", False),
+            name=getattr(spec, "__name__", "event"),
+            fn=spec,
+            direction=float(getattr(spec, "direction", 0.0)),
+            terminal=getattr(spec, "terminal", False),
         )
     raise ValueError(f"events must be names, Event objects or callables fn(t, x, v), got {spec!r}")
 

@@ -170,6 +170,17 @@ class Trajectory:
         Dense output: ``sol(t)`` returns the state(s) at time(s) ``t``.
     modes : ndarray or None
         For non-smooth systems, the mode at each sample (e.g. ``"slip"``, ``"stick"``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import oscillators as osc
+    >>> tr = osc.simulate(osc.harmonic(), (1.0, 0.0), np.pi, n_points=3)
+    >>> tr.success, tr.method, tr.t.shape
+    (True, 'DOP853', (3,))
+    >>> t, x, v = tr                              # x = cos t, v = -sin t
+    >>> np.round(x, 6).tolist(), np.round(tr.energy, 9).tolist()
+    ([1.0, 0.0, -1.0], [0.5, 0.5, 0.5])
     """
 
     t: Array

@@ -15,6 +15,7 @@ from oscillators.core.system import System
 
 __all__ = []
 
+
 def finite(name: str, value: float) -> float:
     """Return ``value`` as a float, or raise if it is not a finite real number."""
     try:

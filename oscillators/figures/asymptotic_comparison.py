@@ -17,16 +17,19 @@ Examples
 >>> fig = draw_relaxation_comparison("x**2 - 1", 10.0)
 >>> len(fig.axes), fig.axes[1].get_xlabel()
 (2, '$x$')
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
 
 import warnings
+from collections.abc import Sequence
 from typing import Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from oscillators.analysis.cycles.finder import limit_cycle
@@ -39,22 +42,49 @@ from oscillators.asymptotics.relaxation import (
 )
 from oscillators.asymptotics.waveform import relaxation_waveform
 from oscillators.core.symbols import X
+from oscillators.figures._axes import finish, panels
 
 __all__ = ["draw_envelope_comparison", "draw_relaxation_comparison"]
 
+
 def draw_envelope_comparison(
-    f: Any = "(1 - x**2)*v", eps: float = 0.1, a0: float = 4.0, *, t_end: float | None = None
+    f: Any = "(1 - x**2)*v",
+    eps: float = 0.1,
+    a0: float = 4.0,
+    *,
+    t_end: float | None = None,
+    ax: Sequence[Axes] | None = None,
 ) -> Figure:
     """Simulated ``x(t)`` with the averaged amplitude ``±a(eps*t)``, and their difference.
 
     The upper panel shows ``x(t)`` from ``(a0, 0)`` and the dashed envelope of the
     averaging method (textbook Eq. (5.31); Eq. (5.33) for van der Pol); the lower one the
-    difference between the maxima of ``x(t)`` and the envelope. Parameters as for
-    :func:`~oscillators.asymptotics.envelope.envelope_comparison`.
+    difference between the maxima of ``x(t)`` and the envelope.
+
+    Parameters
+    ----------
+    f, eps, a0, t_end
+        As for :func:`~oscillators.asymptotics.envelope.envelope_comparison`.
+    ax : pair of Axes, optional
+        Draw into these (``x(t)``, difference) instead of a new figure.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig = draw_envelope_comparison("(1 - x**2)*v", 0.2, 0.5, t_end=20.0)
+    >>> [ax.get_ylabel() for ax in fig.axes]
+    ['$x$', 'max $-$ $a$']
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(1, 2)
+    >>> draw_envelope_comparison("(1 - x**2)*v", 0.2, 0.5, t_end=10.0, ax=pair) is mine
+    True
+    >>> plt.close("all")
     """
     c = envelope_comparison(f, eps, a0, t_end)
-    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.5, 4.6),
-                                      height_ratios=(2.2, 1))
+    own = ax is None
+    _, (top, bottom) = panels(ax, 2, vertical=True, sharex=True, figsize=(7.5, 4.6),
+                              height_ratios=(2.2, 1))
     top.plot(c.t, c.x, color="k", lw=0.9, label="simulation")
     top.plot(c.t, c.envelope, "--", color="tab:red", lw=1.4, label="averaging, $\\pm a$")
     top.plot(c.t, -c.envelope, "--", color="tab:red", lw=1.4)
@@ -65,17 +95,19 @@ def draw_envelope_comparison(
     bottom.plot(c.peak_times, c.peaks - c.peak_envelope, ".-", color="C0", ms=3, lw=0.8)
     bottom.set_xlabel("$t$")
     bottom.set_ylabel("max $-$ $a$")
-    fig.tight_layout()
-    return fig
+    return finish([top, bottom], own)
 
 
-def draw_relaxation_comparison(phi: Any = "x**2 - 1", mu: float = 10.0) -> Figure:
+def draw_relaxation_comparison(
+    phi: Any = "x**2 - 1", mu: float = 10.0, *, ax: Sequence[Axes] | None = None
+) -> Figure:
     """Numerical limit cycle against the slow–fast (``mu -> infinity``) cycle.
 
     Left: ``x`` against the slow time ``t/mu`` over one period, both starting at the
     largest ``x``. Right: the Liénard plane ``(x, w)`` with ``w = x'/mu + Phi(x)``,
     ``Phi' = phi``, where the slow motion follows the curve ``w = Phi(x)`` and the jumps
-    are horizontal. The title compares the periods.
+    are horizontal. The title compares the periods (in given axes, the left title of the
+    first panel).
 
     Parameters
     ----------
@@ -83,6 +115,20 @@ def draw_relaxation_comparison(phi: Any = "x**2 - 1", mu: float = 10.0) -> Figur
         The damping coefficient (van der Pol: ``"x**2 - 1"``).
     mu : float
         ``mu > 0``.
+    ax : pair of Axes, optional
+        Draw into these (``x(t/mu)``, Liénard plane) instead of a new figure.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(2, 1)
+    >>> draw_relaxation_comparison("x**2 - 1", 10.0, ax=pair) is mine
+    True
+    >>> pair[0].get_title(loc="left").startswith("period: numerical")
+    True
+    >>> plt.close("all")
     """
     result = phi if isinstance(phi, RelaxationResult) else relaxation(phi)
     system = relaxation_system(result, mu)
@@ -94,7 +140,8 @@ def draw_relaxation_comparison(phi: Any = "x**2 - 1", mu: float = 10.0) -> Figur
         leading, two = result.period(mu), result.period(mu, terms=2)
     t, x, v = cycle.orbit.t, cycle.orbit.x, cycle.orbit.v
 
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8))
+    own = ax is None
+    _, (left, right) = panels(ax, 2, figsize=(10, 3.8))
     left.plot(t / mu, x, color="k", lw=1.4, label=f"numerical, $\\mu = {mu:g}$")
     left.plot(wave.eta, wave.x, "--", color="tab:red", lw=1.4, label="slow–fast limit")
     left.set_xlabel("$t/\\mu$")
@@ -111,11 +158,9 @@ def draw_relaxation_comparison(phi: Any = "x**2 - 1", mu: float = 10.0) -> Figur
     right.set_xlabel("$x$")
     right.set_ylabel("$w = \\dot x/\\mu + \\Phi(x)$")
     right.legend(loc="upper left", fontsize=8)
-    fig.suptitle(
+    title = (
         f"period: numerical {cycle.period:.4g}, $c\\mu$ = {leading:.4g} "
         f"({(leading - cycle.period) / cycle.period:+.1%}), with $\\mu^{{-1/3}}$ term "
-        f"{two:.4g} ({(two - cycle.period) / cycle.period:+.1%})",
-        fontsize=10,
+        f"{two:.4g} ({(two - cycle.period) / cycle.period:+.1%})"
     )
-    fig.tight_layout()
-    return fig
+    return finish([left, right], own, title, fontsize=10)

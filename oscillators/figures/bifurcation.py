@@ -15,17 +15,20 @@ Examples
 >>> scan = osc.analysis.scan_equilibria(osc.rotating_hoop, [0.5, 1.5, 2.0], (-3.0, 3.0))
 >>> len(draw_equilibria(scan).axes)
 1
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from oscillators.analysis.bifurcation import EquilibriumScan
+from oscillators.figures._axes import axes
 
 __all__ = ["draw_equilibria"]
+
 
 def draw_equilibria(
     scan: EquilibriumScan,
@@ -39,6 +42,18 @@ def draw_equilibria(
     Stable branches are solid, unstable ones dashed; isolated points (e.g. a degenerate
     point exactly at the critical parameter) are drawn as markers.
 
+    Parameters
+    ----------
+    scan : EquilibriumScan
+        From :func:`oscillators.analysis.scan_equilibria`.
+    ax : Axes, optional
+        Draw into this axes instead of a new figure.
+    max_jump : float, optional
+        The largest step in ``x`` along a branch (default a tenth of the scanned range),
+        as in :meth:`~oscillators.analysis.bifurcation.EquilibriumScan.branches`.
+    title : str, optional
+        Axes title.
+
     Examples
     --------
     >>> import matplotlib
@@ -49,13 +64,12 @@ def draw_equilibria(
     >>> fig = draw_equilibria(s)
     >>> len(fig.axes[0].lines) >= 5
     True
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     if not isinstance(scan, EquilibriumScan):
         raise ValueError(f"scan must be an EquilibriumScan, got {type(scan).__name__}")
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(6.0, 3.6))
-    else:
-        fig = ax.figure
+    fig, ax = axes(ax, figsize=(6.0, 3.6))
     labelled: set[bool] = set()
     for br in scan.branches(max_jump):
         style = {"color": "tab:blue", "ls": "-"} if br.stable else {"color": "tab:red", "ls": "--"}

@@ -22,7 +22,7 @@ from matplotlib.figure import Figure
 
 from oscillators.core import validate as val
 from oscillators.figures._axes import axes
-from oscillators.figures.coulomb import _label_turning_points
+from oscillators.figures.coulomb import label_turning_points
 from oscillators.models.friction.braking_zone import braking_zone_turning_points
 
 __all__ = ["braking_energy_path", "draw_braking_energy"]
@@ -101,6 +101,8 @@ def draw_braking_energy(
     >>> fig = draw_braking_energy()
     >>> len(fig.axes[0].lines)       # parabola, 5 swings, turning points
     7
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     path = braking_energy_path(x0, k=k, f=f, half_width=half_width)
     seq = braking_zone_turning_points(x0, k=k, f=f, half_width=half_width)
@@ -112,7 +114,7 @@ def draw_braking_energy(
     for i, (px, pe) in enumerate(path):
         ax.plot(px, pe, color="tab:red" if x[i] < x[i + 1] else "tab:blue", lw=1.4,
                 label=("total energy" if i == 0 else None))
-    _label_turning_points(ax, x, seq.energies)
+    label_turning_points(ax, x, seq.energies)
     ax.axvspan(-half_width, half_width, color="0.92", zorder=0, label="braking zone")
     c = min(f / k, half_width)
     ax.axvspan(-c, c, color="0.78", zorder=0, label="sticky zone")

@@ -16,19 +16,21 @@ Examples
 >>> fig = draw_coulomb(0.5, -3.3)
 >>> [ax.get_xlabel() for ax in fig.axes]
 ['$x$', '$x$']
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from oscillators.core import validate as val
-from oscillators.figures._axes import axes
+from oscillators.figures._axes import axes, finish, panels
 from oscillators.models.friction.coulomb import CoulombSequence, coulomb, coulomb_turning_points
 
 __all__ = ["draw_coulomb", "draw_coulomb_energy", "draw_coulomb_phase"]
@@ -36,7 +38,7 @@ __all__ = ["draw_coulomb", "draw_coulomb_energy", "draw_coulomb_phase"]
 Array = np.ndarray
 
 
-def _label_turning_points(ax: Axes, x: Array, energies: Array, n_max: int = 6) -> None:
+def label_turning_points(ax: Axes, x: Array, energies: Array, n_max: int = 6) -> None:
     """Dots at the turning points ``(x_i, E_i)``, labelled on the outer side."""
     ax.plot(x, energies, "ko", ms=4, zorder=5)
     for i, (xi, ei) in enumerate(zip(x, energies, strict=True)):
@@ -80,6 +82,8 @@ def draw_coulomb_energy(seq: CoulombSequence, *, ax: Axes | None = None) -> Figu
     >>> fig = draw_coulomb_energy(coulomb_turning_points(-3.3, 0.5))
     >>> len(fig.axes[0].lines)       # parabola, 3 energy lines, turning points
     5
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     seq = _require_coulomb(seq)
     fig, ax = axes(ax, figsize=(6.5, 3.6))
@@ -91,7 +95,7 @@ def draw_coulomb_energy(seq: CoulombSequence, *, ax: Axes | None = None) -> Figu
         seg = np.linspace(x[i], x[i + 1], 50)
         ax.plot(seg, seq.energy_line(i, seg), color="tab:red" if x[i] < 0 else "tab:blue",
                 lw=1.4, label=(r"$E_i - f_0|x - x_i|$" if i == 0 else None))
-    _label_turning_points(ax, x, seq.energies)
+    label_turning_points(ax, x, seq.energies)
     ax.axvspan(-seq.c0, seq.c0, color="0.85", zorder=0, label="sticky zone")
     ax.set_xlim(-a, a)
     ax.set_ylim(0, 0.5 * seq.k * a**2 * 1.3)
@@ -102,7 +106,7 @@ def draw_coulomb_energy(seq: CoulombSequence, *, ax: Axes | None = None) -> Figu
 
 
 def draw_coulomb_phase(seq: CoulombSequence, *, ax: Axes | None = None,
-                          trajectory: Any = None) -> Figure:
+                       trajectory: Any = None) -> Figure:
     """Phase curves of the Coulomb oscillator: half circles about ``-/+ c0`` (Fig. 5.10).
 
     Upper half plane (moving right): centre ``-c0``; lower half plane: ``+c0``; the sticky
@@ -125,6 +129,8 @@ def draw_coulomb_phase(seq: CoulombSequence, *, ax: Axes | None = None,
     >>> fig = draw_coulomb_phase(coulomb_turning_points(2.6, 0.5))
     >>> fig.axes[0].get_aspect()
     1.0
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     seq = _require_coulomb(seq)
     fig, ax = axes(ax, figsize=(6.5, 3.8))
@@ -149,8 +155,11 @@ def draw_coulomb_phase(seq: CoulombSequence, *, ax: Axes | None = None,
     return fig
 
 
-def draw_coulomb(c0: float, x0: float) -> Figure:
+def draw_coulomb(c0: float, x0: float, *, ax: Sequence[Axes] | None = None) -> Figure:
     """Energy construction (left) and half circles with a simulation (right), Coulomb.
+
+    The title gives the number of half vibrations and the rest position (in given axes,
+    the left title of the first panel).
 
     Parameters
     ----------
@@ -158,6 +167,21 @@ def draw_coulomb(c0: float, x0: float) -> Figure:
         ``f0/k``, > 0.
     x0 : float
         Release point (at rest), outside the sticky zone: ``|x0| > c0``.
+    ax : pair of Axes, optional
+        Draw into these (energy, phase plane) instead of a new figure.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig = draw_coulomb(0.5, -3.3)
+    >>> fig.get_suptitle()
+    '$f_0/k = 0.5$, $x_0 = -3.3$: 3 half vibrations, rest at $x = 0.3$'
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(2, 1)
+    >>> draw_coulomb(0.5, -3.3, ax=pair) is mine
+    True
+    >>> plt.close("all")
     """
     c0, x0 = val.positive("c0", c0), val.finite("x0", x0)
     if abs(x0) <= c0:
@@ -165,10 +189,10 @@ def draw_coulomb(c0: float, x0: float) -> Figure:
                          f"released at {x0:g} never moves")
     seq = coulomb_turning_points(x0, c0)
     tr = coulomb(c0).integrate((x0, 0.0), np.pi * (seq.half_vibrations + 0.5), n_points=801)
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
+    own = ax is None
+    _, (left, right) = panels(ax, 2, figsize=(11, 4))
     draw_coulomb_energy(seq, ax=left)
     draw_coulomb_phase(seq, ax=right, trajectory=tr)
-    fig.suptitle(f"$f_0/k = {c0:g}$, $x_0 = {x0:g}$: {seq.half_vibrations} half vibrations, "
-                 f"rest at $x = {seq.rest_position:.3g}$", fontsize=10)
-    fig.tight_layout()
-    return fig
+    return finish([left, right], own,
+                  f"$f_0/k = {c0:g}$, $x_0 = {x0:g}$: {seq.half_vibrations} half vibrations, "
+                  f"rest at $x = {seq.rest_position:.3g}$", fontsize=10)

@@ -1,5 +1,9 @@
 """The damped pendulum in the plane and on the cylinder (textbook Fig. 5.8).
 
+:func:`draw_damped_pendulum` draws the phase portrait of ``phi'' + 2 delta phi' + sin phi = 0``
+with the separatrices of its saddles (left) and the same kind of curves on the cylinder
+(right), for a damping ratio ``delta`` (the explorer's figure).
+
 Every ``draw_*`` function returns the matplotlib :class:`~matplotlib.figure.Figure`
 (it never calls ``plt.show``); pass ``ax`` to draw into existing axes. In a notebook,
 assign the result (``fig = osc.figures.draw_...(...)``) so that it is not shown twice.
@@ -11,20 +15,23 @@ Examples
 >>> fig = draw_damped_pendulum(0.2, n_starts=2, t_end=8.0)
 >>> len(fig.axes)
 2
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from oscillators.analysis.manifolds import separatrices
 from oscillators.core import validate as val
-from oscillators.figures.portraits import draw_cylinder_portrait, draw_phase_portrait
+from oscillators.figures._axes import finish, panels
+from oscillators.figures.cylinder import draw_cylinder_portrait
+from oscillators.figures.portraits import draw_phase_portrait
 from oscillators.models.damped import damped_pendulum
 
 __all__ = ["draw_damped_pendulum"]
@@ -46,7 +53,7 @@ def draw_damped_pendulum(
     n_starts: int = 8,
     t_end: float = 40.0,
     density: float = 0.6,
-    axes: Sequence[Axes] | None = None,
+    ax: Sequence[Axes] | None = None,
 ) -> Figure:
     """Phase portrait of ``phi'' + 2 delta phi' + sin phi = 0`` on the plane and the cylinder.
 
@@ -69,8 +76,8 @@ def draw_damped_pendulum(
         Integration time, > 0.
     density : float
         Density of the streamlines of the vector field, > 0.
-    axes : pair of Axes, optional
-        Draw into these (plane, cylinder).
+    ax : pair of Axes, optional
+        Draw into these (plane, cylinder) instead of a new figure.
 
     Examples
     --------
@@ -79,6 +86,11 @@ def draw_damped_pendulum(
     >>> fig = draw_damped_pendulum(0.3, n_starts=2, t_end=10.0)
     >>> [float(b) for b in fig.axes[1].get_xlim()]
     [-3.141592653589793, 3.141592653589793]
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(2, 1)
+    >>> draw_damped_pendulum(0.3, n_starts=1, t_end=5.0, density=0.2, ax=pair) is mine
+    True
+    >>> plt.close("all")
     """
     system = damped_pendulum(delta)
     lo, hi = (val.finite("xlim", b) for b in xlim)
@@ -87,13 +99,8 @@ def draw_damped_pendulum(
     vmax = val.positive("vmax", vmax)
     n_starts = val.integer("n_starts", n_starts, 1)
     t_end = val.positive("t_end", t_end)
-    if axes is None:
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), width_ratios=(1.6, 1))
-    else:
-        if len(axes) != 2:
-            raise ValueError("axes must be a pair (plane, cylinder)")
-        fig = axes[0].figure
-    plane, cyl = axes
+    own = ax is None
+    _, (plane, cyl) = panels(ax, 2, figsize=(11, 4.2), width_ratios=(1.6, 1))
     vlim = (-vmax, vmax)
     draw_phase_portrait(system, plane, xlim=(lo, hi), vlim=vlim, t_end=t_end, density=density,
                    starts=_edge_starts((lo, hi), vmax, n_starts), color="tab:blue",
@@ -108,5 +115,4 @@ def draw_damped_pendulum(
     draw_cylinder_portrait(system, cyl_starts, t_end, vlim=vlim, ax=cyl, linewidth=0.9)
     cyl.set_ylabel(r"$\varphi'$")
     cyl.set_title(r"cylinder, $\varphi \in [-\pi, \pi)$", fontsize="medium")
-    fig.tight_layout()
-    return fig
+    return finish([plane, cyl], own)

@@ -11,6 +11,8 @@ Examples
 >>> fig = draw_friction_force(1.0)
 >>> len(fig.axes)
 1
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
@@ -58,6 +60,8 @@ def draw_friction_force(f0: float = 1.0, *, vmax: float = 2.0, ax: Axes | None =
     >>> fig = draw_friction_force(1.0)
     >>> [tuple(map(float, ln.get_xdata())) for ln in fig.axes[0].lines][2]   # the segment
     (0.0, 0.0)
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     f0, vmax = val.positive("f0", f0), val.positive("vmax", vmax)
     fig, ax = axes(ax, figsize=(4.2, 3.0))
@@ -100,6 +104,8 @@ def draw_dissipation_function(f0: float = 1.0, *, vmax: float = 2.0, ax: Axes | 
     >>> fig = draw_dissipation_function(2.0, vmax=1.0)
     >>> float(max(fig.axes[0].lines[0].get_ydata()))
     2.0
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     f0, vmax = val.positive("f0", f0), val.positive("vmax", vmax)
     slopes = [val.in_range("subgradients", s, -1.0, 1.0) for s in subgradients]

@@ -13,20 +13,36 @@ Examples
 >>> matplotlib.use("Agg")
 >>> len(draw_hoop(2.0).axes)
 2
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 __all__ = ["draw_hoop", "hoop_levels"]
+
 
 def hoop_levels(omega: float) -> list[float]:
     """Energy levels that show every kind of orbit of the bead on the hoop at spin ``omega``.
 
     Two levels inside the deepest well, every saddle level (separatrices) and one level above
     the highest saddle (the bead goes round the hoop).
+
+    Parameters
+    ----------
+    omega : float
+        Spin rate of the hoop (in units of the frequency of small swings).
+
+    Returns
+    -------
+    list of float
+        The energies: two in the well, the saddles' in increasing order, one above.
 
     Examples
     --------
@@ -46,12 +62,36 @@ def hoop_levels(omega: float) -> list[float]:
             *saddles, saddles[-1] + 0.3]
 
 
-def draw_hoop(omega: float) -> Figure:
-    """Modified potential and phase portrait of the bead on the hoop at spin ``omega``."""
+def draw_hoop(omega: float, *, ax: Sequence[Axes] | None = None) -> Figure:
+    """Modified potential and phase portrait of the bead on the hoop at spin ``omega``.
+
+    The levels of :func:`hoop_levels` over ``theta in [-pi, pi]``, in the layout of
+    :func:`~oscillators.figures.portraits.draw_potential_and_portrait`.
+
+    Parameters
+    ----------
+    omega : float
+        Spin rate of the hoop (in units of the frequency of small swings).
+    ax : pair of Axes, optional
+        Draw into these (potential, phase curves) instead of a new figure.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(1, 2)
+    >>> draw_hoop(0.5, ax=pair) is mine
+    True
+    >>> pair[0].get_title()
+    '$\\\\omega = 0.5$'
+    >>> plt.close("all")
+    """
     from oscillators.figures.portraits import draw_potential_and_portrait
     from oscillators.models.conservative import rotating_hoop
 
     fig = draw_potential_and_portrait(rotating_hoop(omega), hoop_levels(omega),
-                                 xlim=(-np.pi, np.pi), figsize=(6.0, 6.0))
-    fig.axes[0].set_title(f"$\\omega = {omega:g}$", fontsize=10)
+                                      xlim=(-np.pi, np.pi), figsize=(6.0, 6.0), ax=ax)
+    top = fig.axes[0] if ax is None else ax[0]
+    top.set_title(f"$\\omega = {omega:g}$", fontsize=10)
     return fig

@@ -16,6 +16,8 @@ Examples
 >>> fig = draw_van_der_pol(1.0, t_end=20.0)
 >>> [ax.get_xlabel() for ax in fig.axes]
 ['$x$', '$t$']
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
@@ -23,7 +25,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -32,13 +33,12 @@ from oscillators.analysis.cycles.finder import limit_cycle
 from oscillators.analysis.energy_balance import TrappingRegion
 from oscillators.core import validate as val
 from oscillators.core.simulate import simulate
-from oscillators.figures._axes import axes
+from oscillators.figures._axes import axes, finish, panels
 from oscillators.models.self_excited import van_der_pol
 
 __all__ = ["draw_trapping_region", "draw_van_der_pol"]
 
-_CYCLE = {"color": "tab:red", "lw": 2.6}
-
+CYCLE_STYLE = {"color": "tab:red", "lw": 2.6}
 
 
 # -- van der Pol ---------------------------------------------------------------------------
@@ -61,6 +61,20 @@ def draw_trapping_region(
         A phase curve to draw inside the ring.
     circles : bool
         Also draw the circles through the two starting points (dotted).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import oscillators as osc
+    >>> region = osc.trapping_region(osc.van_der_pol(0.3), 0.5, 3.0)
+    >>> fig, ax = plt.subplots()
+    >>> draw_trapping_region(region, ax) is fig
+    True
+    >>> ax.get_aspect(), ax.get_xlabel()
+    (1.0, '$x$')
+    >>> plt.close("all")
     """
     if not isinstance(region, TrappingRegion):
         raise ValueError(f"region must be a TrappingRegion, got {type(region).__name__}")
@@ -89,7 +103,11 @@ def draw_trapping_region(
 
 
 def draw_van_der_pol(
-    mu: float, *, start: Sequence[float] = (4.0, 0.0), t_end: float | None = None
+    mu: float,
+    *,
+    start: Sequence[float] = (4.0, 0.0),
+    t_end: float | None = None,
+    ax: Sequence[Axes] | None = None,
 ) -> Figure:
     """A phase curve of van der Pol's equation with its limit cycle, and ``x(t)``.
 
@@ -101,15 +119,30 @@ def draw_van_der_pol(
         Initial state of the phase curve.
     t_end : float, optional
         Length of the simulation (default: 30 plus three periods of the cycle).
+    ax : pair of Axes, optional
+        Draw into these (phase plane, ``x(t)``) instead of a new figure.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(2, 1)
+    >>> draw_van_der_pol(1.0, t_end=10.0, ax=pair) is mine
+    True
+    >>> pair[0].get_title()
+    '$\\\\mu = 1$, period $T = 6.6633$'
+    >>> plt.close("all")
     """
     mu = val.positive("mu", mu)
     lc = limit_cycle(van_der_pol(mu))
     t_end = 30.0 + 3 * lc.period if t_end is None else val.positive("t_end", t_end)
     tr = simulate(van_der_pol(mu), tuple(start), t_end, n_points=3001)
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), width_ratios=(1, 1.5))
+    own = ax is None
+    _, (left, right) = panels(ax, 2, figsize=(10, 4), width_ratios=(1, 1.5))
     left.plot(tr.x, tr.v, color="k", lw=0.8, label=f"from {tuple(map(float, start))}")
     left.plot(lc.orbit.x, lc.orbit.v, label=f"limit cycle, amplitude {lc.amplitude:.4f}",
-              **_CYCLE)
+              **CYCLE_STYLE)
     left.set_xlabel("$x$")
     left.set_ylabel(r"$\dot x$")
     left.legend(loc="lower left", fontsize=8)
@@ -119,5 +152,4 @@ def draw_van_der_pol(
         right.axhline(s * lc.amplitude, color="tab:red", ls="--", lw=0.8)
     right.set_xlabel("$t$")
     right.set_ylabel("$x$")
-    fig.tight_layout()
-    return fig
+    return finish([left, right], own)

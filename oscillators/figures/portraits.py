@@ -1,4 +1,12 @@
-"""Phase portraits: in the plane, with the potential above them, and on the cylinder.
+"""Phase portraits in the plane, and the potential drawn above its phase curves.
+
+* :func:`draw_phase_portrait` -- vector field, trajectories, energy levels and the fixed
+  points by type (:data:`FIXED_POINT_STYLE`);
+* :func:`draw_potential_and_portrait` -- the potential with energy lines over the phase
+  curves of those energies (the layout of textbook Fig. 5.3);
+* :func:`level_curve` -- the points of one energy level (data).
+
+The portrait on the cylinder is in :mod:`oscillators.figures.cylinder`.
 
 Every ``draw_*`` function returns the matplotlib :class:`~matplotlib.figure.Figure`
 (it never calls ``plt.show``); pass ``ax`` to draw into existing axes. In a notebook,
@@ -13,6 +21,8 @@ Examples
 ...                           starts=[(-3.0, 2.5), (3.0, -2.5)], t_end=10.0)
 >>> len(fig.axes[0].lines) >= 2
 True
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
@@ -20,50 +30,30 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from scipy.optimize import brentq
 
 from oscillators.analysis.energy import critical_points, energy_form
-from oscillators.analysis.fixed_points import fixed_points as find_fixed_points
 from oscillators.core import validate as val
-from oscillators.core.simulate import simulate
 from oscillators.core.system import System
-from oscillators.figures._axes import axes
+from oscillators.figures._axes import axes, panels
+from oscillators.figures._pieces import (
+    FIXED_POINT_STYLE,
+    fixed_point_markers,
+    limits,
+    simulate_starts,
+)
 
 __all__ = [
     "FIXED_POINT_STYLE",
-    "draw_cylinder_portrait",
     "draw_phase_portrait",
     "draw_potential_and_portrait",
     "level_curve",
 ]
 
 Array = np.ndarray
-
-FIXED_POINT_STYLE: dict[str, dict[str, Any]] = {
-    "stable node": {"marker": "o", "color": "tab:green"},
-    "stable focus": {"marker": "o", "color": "tab:green"},
-    "centre": {"marker": "o", "color": "tab:blue"},
-    "unstable node": {"marker": "o", "color": "tab:red", "markerfacecolor": "white"},
-    "unstable focus": {"marker": "o", "color": "tab:red", "markerfacecolor": "white"},
-    "saddle": {"marker": "X", "color": "tab:red"},
-    "degenerate": {"marker": "s", "color": "tab:gray"},
-}
-
-
-def _limits(name: str, lim: Sequence[float]) -> tuple[float, float]:
-    try:
-        lo, hi = lim
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high), got {lim!r}") from None
-    lo, hi = val.finite(name, lo), val.finite(name, hi)
-    if not hi > lo:
-        raise ValueError(f"{name} must be increasing, got {lim!r}")
-    return lo, hi
-
 
 
 # -- pieces ---------------------------------------------------------------------------------
@@ -87,19 +77,8 @@ def _field(ax: Axes, system: System, xlim: tuple, vlim: tuple, density: float, k
     )
 
 
-def _fixed_point_markers(ax: Axes, system: System, xlim: tuple, vlim: tuple) -> None:
-    seen = set()
-    for p in find_fixed_points(system, (xlim, vlim)):
-        style = FIXED_POINT_STYLE[p.kind]
-        label = None if p.kind in seen else p.kind
-        seen.add(p.kind)
-        ax.plot([p.x], [p.v], linestyle="none", markersize=7, zorder=5, label=label, **style)
-
-
 def _trajectories(ax: Axes, system: System, starts: Any, t_end: float, **line_kw: Any) -> None:
-    tr = simulate(system, np.atleast_2d(np.asarray(starts, float)), t_end, n_points=2001)
-    if not tr.success:
-        raise ValueError(f"starts: the integration failed ({tr.message})")
+    tr = simulate_starts(system, starts, t_end, 2001)
     for x, v in zip(np.atleast_2d(tr.x), np.atleast_2d(tr.v), strict=True):
         ax.plot(x, v, **{"color": "tab:blue", "linewidth": 1.2, **line_kw})
 
@@ -112,6 +91,22 @@ def level_curve(
     The turning points (``v = 0``) are inserted exactly, so closed curves close; ``v`` is NaN
     where ``U(x) > energy`` (gaps in a plot). The lower branch is ``-v``.
 
+    Parameters
+    ----------
+    system : System
+        A system with a potential (or a first integral ``M v^2/2 + U``).
+    energy : float
+        The level.
+    xlim : pair
+        The x range, increasing.
+    n : int
+        Sample points (>= 3), before the turning points are added.
+
+    Returns
+    -------
+    x, v : array
+        The sorted points and the speed ``v >= 0`` on the level (NaN outside it).
+
     Examples
     --------
     >>> import oscillators as osc
@@ -123,7 +118,7 @@ def level_curve(
     ([-1.5, -1.0, -0.5, 0.5, 1.0, 1.5], [nan, 0.0, 0.866025, 0.866025, 0.0, nan])
     """
     energy = val.finite("energy", energy)
-    lo, hi = _limits("xlim", xlim)
+    lo, hi = limits("xlim", xlim)
     n = val.integer("n", n, low=3)
     mass, pot = energy_form(system)
     x = np.linspace(lo, hi, n)
@@ -193,9 +188,11 @@ def draw_phase_portrait(
     ...                           field=False)
     >>> fig.axes[0].get_xlabel()
     '$\\\\varphi$'
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     val.system("system", system)
-    xlim, vlim = _limits("xlim", xlim), _limits("vlim", vlim)
+    xlim, vlim = limits("xlim", xlim), limits("vlim", vlim)
     density = val.positive("density", density)
     fig, ax = axes(ax)
     if field:
@@ -212,7 +209,7 @@ def draw_phase_portrait(
     if starts is not None:
         _trajectories(ax, system, starts, val.positive("t_end", t_end), **line_kw)
     if fixed_points:
-        _fixed_point_markers(ax, system, xlim, vlim)
+        fixed_point_markers(ax, system, xlim, vlim)
     _decorate(ax, system, xlim, vlim, title)
     return fig
 
@@ -237,12 +234,14 @@ def draw_potential_and_portrait(
     labels: Sequence[str] | None = None,
     n: int = 801,
     figsize: tuple[float, float] = (6.0, 7.0),
+    ax: Sequence[Axes] | None = None,
 ) -> Figure:
     """Potential with energy levels on top, the phase curves of those levels below.
 
     The layout of textbook Fig. 5.3: both panels share the x axis, so that each crossing of
-    an energy line with ``U(x)`` sits above a turning point of its phase curve. Centres and
-    saddles of ``U`` are marked in both panels.
+    an energy line with ``U(x)`` sits above a turning point of its phase curve (in given
+    axes, the caller chooses whether they share it). Centres and saddles of ``U`` are
+    marked in both panels.
 
     Parameters
     ----------
@@ -259,7 +258,9 @@ def draw_potential_and_portrait(
     n : int
         Sample points per curve.
     figsize : pair
-        Figure size in inches.
+        Figure size in inches (of a new figure).
+    ax : pair of Axes, optional
+        Draw into these (potential, phase curves) instead of a new figure.
 
     Examples
     --------
@@ -269,14 +270,19 @@ def draw_potential_and_portrait(
     >>> fig = draw_potential_and_portrait(osc.quadratic(0.3), [0.2, 0.6, 1.23457, 1.6], (-5, 2.5))
     >>> len(fig.axes), fig.axes[0].get_shared_x_axes().joined(fig.axes[0], fig.axes[1])
     (2, True)
+    >>> import matplotlib.pyplot as plt
+    >>> mine, (top, bottom) = plt.subplots(1, 2)
+    >>> draw_potential_and_portrait(osc.harmonic(), [0.5], (-2, 2), ax=[top, bottom]) is mine
+    True
+    >>> plt.close("all")
     """
     val.system("system", system)
-    xlim = _limits("xlim", xlim)
+    xlim = limits("xlim", xlim)
     energies = [val.finite("energies", e) for e in energies]
     labels = [str(k + 1) for k in range(len(energies))] if labels is None else list(labels)
     if len(labels) != len(energies):
         raise ValueError(f"labels must match energies in length, got {len(labels)} labels")
-    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=figsize)
+    fig, (top, bottom) = panels(ax, 2, vertical=True, sharex=True, figsize=figsize)
     _, pot = energy_form(system)
     x = np.linspace(*xlim, n)
     top.plot(x, pot(x), color="k")
@@ -294,7 +300,8 @@ def draw_potential_and_portrait(
     bottom.set_xlabel(f"${system.coordinate}$")
     bottom.set_ylabel(rf"$\dot{{{system.coordinate}}}$")
     vmax = 1.1 * max(max(speeds, default=1.0), 1e-3)
-    bottom.set_ylim(*(_limits("vlim", vlim) if vlim is not None else (-vmax, vmax)))
+    bottom.set_ylim(*(limits("vlim", vlim) if vlim is not None else (-vmax, vmax)))
+    top.set_xlim(*xlim)  # shared in an own figure; given axes may not share
     bottom.set_xlim(*xlim)
     return fig
 
@@ -305,92 +312,3 @@ def _mark_critical(top: Axes, bottom: Axes, system: System, xlim: tuple) -> None
         top.plot([p.x], [p.energy], style, color="tab:red")
         bottom.plot([p.x], [0.0], style, color="tab:red")
         bottom.annotate(letter, (p.x, 0.0), xytext=(4, 4), textcoords="offset points")
-
-
-def _wrap(phi: Array, v: Array) -> tuple[Array, Array]:
-    """Wrap ``phi`` to [-pi, pi), with NaN breaks where the curve jumps across the seam."""
-    w = (phi + np.pi) % (2 * np.pi) - np.pi
-    jumps = np.nonzero(np.abs(np.diff(w)) > np.pi)[0] + 1
-    return np.insert(w, jumps, np.nan), np.insert(v, jumps, np.nan)
-
-
-def draw_cylinder_portrait(
-    system: System,
-    starts: Any,
-    t_end: float = 20.0,
-    *,
-    vlim: Sequence[float] = (-3.0, 3.0),
-    three_d: bool = False,
-    ax: Axes | None = None,
-    **line_kw: Any,
-) -> Figure:
-    """Trajectories of an angle system wrapped onto the cylinder ``phi in [-pi, pi)``.
-
-    Parameters
-    ----------
-    system : System
-        An oscillator whose coordinate is an angle (``system.angle``), e.g. the pendulum.
-    starts : array of shape (n, 2)
-        Initial states ``(phi0, phi'0)``.
-    t_end : float
-        Integration time, > 0.
-    vlim : pair
-        Range of the angular velocity.
-    three_d : bool
-        Draw on a 3-D cylinder surface ``(cos phi, sin phi, phi')`` instead of the strip.
-    ax : Axes, optional
-        Draw into this axes (a 3-D axes when ``three_d``).
-    **line_kw
-        Passed to ``plot``.
-
-    Examples
-    --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
-    >>> import oscillators as osc
-    >>> fig = draw_cylinder_portrait(osc.damped_pendulum(0.1), [(0.0, 2.5), (0.0, -2.5)], 30.0)
-    >>> [float(b) for b in fig.axes[0].get_xlim()]
-    [-3.141592653589793, 3.141592653589793]
-    """
-    val.system("system", system)
-    if not system.angle:
-        raise ValueError(f"system must have an angle coordinate (system.angle), got {system!r}")
-    vlim = _limits("vlim", vlim)
-    tr = simulate(
-        system,
-        np.atleast_2d(np.asarray(starts, float)),
-        val.positive("t_end", t_end),
-        n_points=4001,
-    )
-    if not tr.success:
-        raise ValueError(f"starts: the integration failed ({tr.message})")
-    curves = [_wrap(p, v) for p, v in zip(tr.x, tr.v, strict=True)]
-    style = {"color": "tab:blue", "linewidth": 1.0, **line_kw}
-    if three_d:
-        return _cylinder_3d(curves, vlim, ax, style)
-    fig, ax = axes(ax)
-    for p, v in curves:
-        ax.plot(p, v, **style)
-    _fixed_point_markers(ax, system, (-np.pi, np.pi - 1e-9), vlim)
-    ax.set_xlim(-np.pi, np.pi)
-    ax.set_ylim(*vlim)
-    ax.set_xticks(
-        [-np.pi, -np.pi / 2, 0, np.pi / 2, np.pi],
-        [r"$-\pi$", r"$-\pi/2$", "0", r"$\pi/2$", r"$\pi$"],
-    )
-    ax.set_xlabel(f"${system.coordinate}$")
-    ax.set_ylabel(rf"$\dot{{{system.coordinate}}}$")
-    return fig
-
-
-def _cylinder_3d(curves: list, vlim: tuple, ax: Axes | None, style: dict) -> Figure:
-    if ax is None:
-        fig = plt.figure(figsize=(6.0, 6.0))
-        ax = fig.add_subplot(projection="3d")
-    fig = ax.figure
-    phi, w = np.meshgrid(np.linspace(-np.pi, np.pi, 61), np.linspace(*vlim, 11))
-    ax.plot_surface(np.cos(phi), np.sin(phi), w, color="0.9", alpha=0.3, linewidth=0)
-    for p, v in curves:
-        ax.plot(np.cos(p), np.sin(p), v, **style)
-    ax.set_zlabel("angular velocity")
-    return fig

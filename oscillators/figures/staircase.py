@@ -24,7 +24,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
 from matplotlib.axes import Axes
@@ -32,7 +31,7 @@ from matplotlib.figure import Figure
 
 from oscillators.core import validate as val
 from oscillators.core.simulate import simulate
-from oscillators.figures._axes import axes
+from oscillators.figures._axes import axes, finish, panels
 from oscillators.models.friction.quadratic_damping import (
     TurbulentSequence,
     turbulent,
@@ -126,6 +125,8 @@ def draw_turning_point_staircase(
     >>> fig = draw_turning_point_staircase(turbulent_turning_points(-3.0, 1.0, n=4))
     >>> float(fig.axes[0].get_xlim()[0])
     0.0
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     seq = _require_turbulent(seq)
     a = np.abs(seq.turning_points)
@@ -160,8 +161,12 @@ def draw_turning_point_staircase(
     return fig
 
 
-def draw_turbulent(alpha: float, x0: float, potential: str = "linear", n: int = 8) -> Figure:
+def draw_turbulent(alpha: float, x0: float, potential: str = "linear", n: int = 8, *,
+                   ax: Sequence[Axes] | None = None) -> Figure:
     """The ``U*_+-`` staircase (left) and the simulated motion with its turning points (right).
+
+    The title gives the damping and the release point (in given axes, the left title of
+    the first panel).
 
     Parameters
     ----------
@@ -173,6 +178,21 @@ def draw_turbulent(alpha: float, x0: float, potential: str = "linear", n: int = 
         ``x^2/2`` or ``1 - cos x``.
     n : int
         Number of turning points after the release (>= 1).
+    ax : pair of Axes, optional
+        Draw into these (staircase, motion) instead of a new figure.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig = draw_turbulent(1.0, -3.0, n=3)
+    >>> [ax.get_ylabel() for ax in fig.axes], fig.get_suptitle()
+    (['', '$x$'], '$\\\\alpha = 1$, released from $-3$ (linear)')
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(2, 1)
+    >>> draw_turbulent(1.0, 2.0, "pendulum", n=2, ax=pair) is mine
+    True
+    >>> plt.close("all")
     """
     alpha, x0 = val.positive("alpha", alpha), val.finite("x0", x0)
     n = val.integer("n", n, 1)
@@ -186,7 +206,8 @@ def draw_turbulent(alpha: float, x0: float, potential: str = "linear", n: int = 
     xs = sp.Symbol("x")
     system = turbulent(alpha / 2, xs**2 / 2 if potential == "linear" else 1 - sp.cos(xs))
     tr = simulate(system, (x0, 0.0), np.pi * (n + 1.5), n_points=1501, events="turning")
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
+    own = ax is None
+    _, (left, right) = panels(ax, 2, figsize=(11, 4))
     var = "x" if potential == "linear" else "varphi"
     draw_turning_point_staircase(seq, ax=left, variable=var)
     right.plot(tr.t, tr.x, color="k", lw=1.2, label="simulation")
@@ -199,6 +220,5 @@ def draw_turbulent(alpha: float, x0: float, potential: str = "linear", n: int = 
     right.set_xlabel("$t$")
     right.set_ylabel("$x$" if var == "x" else r"$\varphi$")
     right.legend(loc="upper right", fontsize=8)
-    fig.suptitle(rf"$\alpha = {alpha:g}$, released from ${x0:g}$ ({potential})", fontsize=10)
-    fig.tight_layout()
-    return fig
+    return finish([left, right], own,
+                  rf"$\alpha = {alpha:g}$, released from ${x0:g}$ ({potential})", fontsize=10)

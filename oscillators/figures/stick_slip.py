@@ -15,13 +15,14 @@ Examples
 >>> fig = draw_stick_slip(0.5, 0.01)
 >>> len(fig.axes)
 2
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -29,11 +30,12 @@ from matplotlib.figure import Figure
 from oscillators.analysis.belt_cycle import StickSlipCycle, stick_slip_cycle
 from oscillators.analysis.sticking import stick_intervals
 from oscillators.core import validate as val
-from oscillators.figures._axes import axes
-from oscillators.figures.limit_cycles import _CYCLE
+from oscillators.figures._axes import axes, finish, panels
+from oscillators.figures.limit_cycles import CYCLE_STYLE
 from oscillators.models.friction.belt import BeltFriction, stick_slip
 
 __all__ = ["draw_belt_portrait", "draw_stick_slip", "draw_stick_slip_velocity"]
+
 
 # -- stick-slip ------------------------------------------------------------------------------
 def draw_belt_portrait(
@@ -51,6 +53,37 @@ def draw_belt_portrait(
 
     The jump line ``v = v0`` is dashed, its sticky segment A-C drawn thick; S marks the
     equilibrium, B the point where the slip from C comes back to the belt.
+
+    Parameters
+    ----------
+    system : BeltFriction
+        From :func:`oscillators.stick_slip` or :func:`oscillators.froude_pendulum`.
+    cycle : StickSlipCycle, optional
+        Its stick-slip cycle (from :func:`oscillators.stick_slip_cycle`), drawn with the
+        points A, B, C and the sticky segment.
+    ax : Axes, optional
+        Draw into this axes instead of a new figure.
+    starts : sequence of (float, float)
+        Starting points of further phase curves.
+    t_end : float
+        Integration time of those curves, > 0.
+    xlim, vlim : pair
+        Plot limits.
+    field : bool
+        Draw the direction of the flow as unit arrows.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> import oscillators as osc
+    >>> fig, ax = plt.subplots()
+    >>> draw_belt_portrait(osc.stick_slip(0.5, 0.01), ax=ax, field=False) is fig
+    True
+    >>> ax.get_xlabel(), [t.get_text() for t in ax.texts]
+    ('$x$', ['S'])
+    >>> plt.close("all")
     """
     if not isinstance(system, BeltFriction):
         raise ValueError("system must come from stick_slip() or froude_pendulum()")
@@ -76,7 +109,7 @@ def draw_belt_portrait(
     except ValueError:  # no equilibrium (Froude with a friction moment above omega0^2)
         pass
     if cycle is not None:
-        ax.plot(cycle.orbit.x, cycle.orbit.v, **_CYCLE, zorder=4, label="limit cycle")
+        ax.plot(cycle.orbit.x, cycle.orbit.v, **CYCLE_STYLE, zorder=4, label="limit cycle")
         for name, (px, py), dy in (("A", cycle.A, 6), ("B", cycle.B, 6), ("C", cycle.C, 6)):
             ax.plot([px], [py], "ko", ms=4, zorder=6)
             ax.annotate(name, (px, py), xytext=(-4, dy), textcoords="offset points")
@@ -94,7 +127,29 @@ def draw_belt_portrait(
 def draw_stick_slip_velocity(
     cycle: StickSlipCycle, ax: Axes | None = None, *, periods: float = 3.0
 ) -> Figure:
-    """The velocity on the stick-slip cycle against time, stick phases shaded (Fig. 5.21)."""
+    """The velocity on the stick-slip cycle against time, stick phases shaded (Fig. 5.21).
+
+    Parameters
+    ----------
+    cycle : StickSlipCycle
+        From :func:`oscillators.stick_slip_cycle`.
+    ax : Axes, optional
+        Draw into this axes instead of a new figure.
+    periods : float
+        How many periods to draw, > 0.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import oscillators as osc
+    >>> cycle = osc.stick_slip_cycle(osc.stick_slip(0.5, 0.01))
+    >>> fig = draw_stick_slip_velocity(cycle, periods=2)
+    >>> len(fig.axes[0].patches)          # one shaded stick phase per period
+    2
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
+    """
     if not isinstance(cycle, StickSlipCycle):
         raise ValueError(f"cycle must be a StickSlipCycle, got {type(cycle).__name__}")
     periods = val.positive("periods", periods)
@@ -120,15 +175,38 @@ def draw_stick_slip_velocity(
     return fig
 
 
-def draw_stick_slip(v0: float = 0.5, delta: float = 0.01) -> Figure:
+def draw_stick_slip(v0: float = 0.5, delta: float = 0.01, *,
+                    ax: Sequence[Axes] | None = None) -> Figure:
     """Stick-slip oscillator on a belt of speed ``v0``: portrait with cycle, and velocity.
 
-    Raises ValueError (a :class:`~oscillators.analysis.cycles.NoCycleError`) when the slip from the
-    detachment point never sticks again (no stick-slip cycle).
+    Raises ValueError (a :class:`~oscillators.analysis.cycles.NoCycleError`) when the slip
+    from the detachment point never sticks again (no stick-slip cycle).
+
+    Parameters
+    ----------
+    v0 : float
+        Speed of the belt.
+    delta : float
+        Damping ratio.
+    ax : pair of Axes, optional
+        Draw into these (portrait, velocity) instead of a new figure.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> mine, pair = plt.subplots(2, 1)
+    >>> draw_stick_slip(0.5, 0.01, ax=pair) is mine
+    True
+    >>> pair[0].get_title().startswith("$v_0 = 0.5$") and "period" in pair[0].get_title()
+    True
+    >>> plt.close("all")
     """
     system = stick_slip(v0, delta)
     cycle = stick_slip_cycle(system)
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2), width_ratios=(1, 1.3))
+    own = ax is None
+    _, (left, right) = panels(ax, 2, figsize=(11, 4.2), width_ratios=(1, 1.3))
     lo = min(-2.0, 1.1 * float(np.min(cycle.orbit.x)))
     hi = max(2.0, 1.1 * float(np.max(cycle.orbit.x)))
     vlo = min(-1.5, 1.1 * float(np.min(cycle.orbit.v)))
@@ -137,5 +215,4 @@ def draw_stick_slip(v0: float = 0.5, delta: float = 0.01) -> Figure:
                    fontsize=10)
     draw_stick_slip_velocity(cycle, right)
     right.set_title(f"stick {cycle.stick_time:.3f}, slip {cycle.slip_time:.3f}", fontsize=10)
-    fig.tight_layout()
-    return fig
+    return finish([left, right], own)

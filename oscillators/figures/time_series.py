@@ -12,6 +12,8 @@ Examples
 >>> t = np.linspace(0, 10, 50)
 >>> len(draw_time_series(t, np.cos(t)).axes[0].lines)
 1
+>>> import matplotlib.pyplot as plt
+>>> plt.close("all")
 """
 
 from __future__ import annotations
@@ -63,6 +65,8 @@ def draw_time_series(
     >>> fig = draw_time_series(t, np.exp(-0.1 * t) * np.cos(t), envelope=lambda s: np.exp(-0.1 * s))
     >>> len(fig.axes[0].lines)
     3
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     t, x = np.asarray(t, float), np.asarray(x, float)
     if t.ndim != 1 or x.shape != t.shape:

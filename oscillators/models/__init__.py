@@ -1,5 +1,25 @@
-"""System factories: smooth oscillators, and in :mod:`.friction` the
-non-smooth ones (Coulomb friction, braking zone, quadratic damping, belt friction).
+"""The oscillators of the chapter as :class:`~oscillators.core.System` objects.
+
+Every factory returns the textbook's dimensionless form ``x'' = accel(x, v)`` with a
+vectorised ``accel``, its analytic Jacobian, the potential or first integral where one
+exists, the equation in LaTeX and a stiffness hint for :func:`oscillators.simulate`.
+Parameters are validated: a bad value raises ``ValueError`` naming the parameter and its
+admissible range.
+
+- :mod:`.conservative`: harmonic, Duffing, quadratic spring, pendulum, rotating hoop,
+  a point mass on a curve;
+- :mod:`.damped`: linear damping, the damped pendulum;
+- :mod:`.self_excited`: van der Pol, Rayleigh, a Lienard system, weakly nonlinear
+  ``x'' + x = eps f(x, x')``;
+- :mod:`.friction`: Coulomb friction, a braking zone, quadratic damping, stick-slip on a
+  belt and Froude's pendulum (hybrid systems that switch modes at events).
+
+Examples
+--------
+>>> from oscillators import models
+>>> s = models.duffing(0.5)
+>>> s.name, float(s.accel(1.0, 0.0))
+('Duffing', -1.5)
 """
 
 from oscillators.models.conservative import (

@@ -1,7 +1,9 @@
 """Building blocks shared by the model factories (not public).
 
-Converting a force given as a formula or a callable into a vectorised function and its
-derivative, its LaTeX, and the stiffness hint of a damped system.
+Converting a force given as a SymPy expression (or a number) or a callable into a
+vectorised function and its derivatives, its LaTeX, and the stiffness hint of a damped
+system. The symbols of an expression are checked by the formula grammar's
+:func:`~oscillators.core.formula.check_symbols`.
 """
 
 from __future__ import annotations
@@ -13,30 +15,35 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from oscillators.core.formula import check_symbols
+
 __all__ = []
 
 Array = np.ndarray
 
 
 # -- helpers ----------------------------------------------------------------------------
-def _zeros(*args: Any) -> Array | float:
+def zeros_of(*args: Any) -> Array | float:
     """Zeros of the broadcast shape of ``args`` (a float for scalar input)."""
     shape = np.broadcast(*[np.asarray(a) for a in args]).shape
     return 0.0 if shape == () else np.zeros(shape)
 
 
-def _sym(expr: Any, name: str, allowed: tuple[str, ...]) -> sp.Expr:
-    """Check that a sympy expression uses only the symbols named in ``allowed``."""
-    expr = sp.sympify(expr) if isinstance(expr, (int, float)) else expr
-    extra = {s.name for s in expr.free_symbols} - set(allowed)
-    if extra:
-        raise ValueError(
-            f"{name} may only contain the symbols {', '.join(allowed)}, got {sorted(extra)}"
-        )
-    return expr
+def as_sympy(expr: Any, name: str, allowed: tuple[str, ...]) -> sp.Expr:
+    """A SymPy expression (a number made one) in symbols named in ``allowed`` only.
+
+    The caller's symbols are kept, whatever their assumptions.
+    """
+    if isinstance(expr, bool):
+        raise ValueError(f"{name} must be a sympy expression, got {expr!r}")
+    if isinstance(expr, int):
+        expr = sp.Integer(expr)
+    elif isinstance(expr, float):
+        expr = sp.Float(expr)
+    return check_symbols(expr, allowed, name)
 
 
-def _lambdify(expr: sp.Expr, names: tuple[str, ...]) -> Callable[..., Any]:
+def lambdify_in(expr: sp.Expr, names: tuple[str, ...]) -> Callable[..., Any]:
     """A vectorised numpy function of the symbols named in ``names``."""
     syms = {s.name: s for s in expr.free_symbols}
     args = [syms.get(n, sp.Symbol(n)) for n in names]
@@ -44,39 +51,39 @@ def _lambdify(expr: sp.Expr, names: tuple[str, ...]) -> Callable[..., Any]:
 
     def call(*vals: Any) -> Any:
         out = np.asarray(fn(*vals), dtype=float)
-        return out + _zeros(*vals)
+        return out + zeros_of(*vals)
 
     return call
 
 
-def _function_of_x(obj: Any, name: str, nderiv: int) -> tuple[list[Callable | None], Any]:
+def function_of_x(obj: Any, name: str, nderiv: int) -> tuple[list[Callable | None], Any]:
     """Callables ``[h, h', ..., h^(nderiv)]`` of x from a sympy expression or a callable.
 
     For a callable only ``h`` itself is known; the derivatives are None.
     """
     if isinstance(obj, (sp.Basic, int, float)):
-        expr = _sym(sp.sympify(obj), name, ("x",))
+        expr = as_sympy(obj, name, ("x",))
         # a real x, so that e.g. d|x|/dx = sign(x) can be turned into numpy code
         x = sp.Symbol("x", real=True)
         expr = expr.subs({s: x for s in expr.free_symbols if s.name == "x"})
         derivs = [sp.diff(expr, x, k) for k in range(nderiv + 1)]
-        return [_lambdify(d, ("x",)) for d in derivs], expr
+        return [lambdify_in(d, ("x",)) for d in derivs], expr
     if callable(obj):
         return [obj] + [None] * nderiv, None
     raise ValueError(f"{name} must be a sympy expression in x or a callable, got {obj!r}")
 
 
-def _term(coef: float, term: str) -> str:
+def signed_term(coef: float, term: str) -> str:
     """``" + 0.5\\,x^3"`` or ``" - 0.5\\,x^3"``: a signed LaTeX term."""
     sign = "-" if coef < 0 else "+"
     return f" {sign} {abs(coef):g}\\,{term}"
 
 
-def _latex(expr: Any, fallback: str) -> str:
+def latex_or(expr: Any, fallback: str) -> str:
     return sp.latex(expr) if expr is not None else fallback
 
 
-def _damping_stiffness(delta: float) -> float:
+def damping_stiffness(delta: float) -> float:
     """Ratio of the two decay rates of ``x'' + 2 delta x' + x = 0`` (1 if underdamped)."""
     d = abs(delta)
     if d <= 1:

@@ -1,10 +1,6 @@
 """Conservative oscillators as systems: Duffing, pendulum, quadratic spring, hoop, curve.
 
-Every factory returns the textbook's dimensionless form ``x'' = accel(x, v)`` with a
-vectorised ``accel``, its analytic Jacobian, the potential or first integral where one
-exists, the equation in LaTeX and a stiffness hint for :func:`oscillators.simulate`.
-Parameters are validated: a bad value raises ``ValueError`` naming the parameter and its
-admissible range.
+What every factory returns is described in :mod:`oscillators.models`.
 
 Examples
 --------
@@ -27,7 +23,7 @@ import sympy as sp
 
 from oscillators.core import validate as val
 from oscillators.core.system import System
-from oscillators.models._terms import _lambdify, _sym, _term, _zeros
+from oscillators.models._terms import as_sympy, lambdify_in, signed_term, zeros_of
 
 __all__ = [
     "PointOnCurve",
@@ -53,9 +49,9 @@ def harmonic() -> System:
     """
     return System(
         "harmonic",
-        lambda x, v: -np.asarray(x, dtype=float) + _zeros(x, v),
+        lambda x, v: -np.asarray(x, dtype=float) + zeros_of(x, v),
         params={},
-        jac=lambda x, v: (-1.0 + _zeros(x, v), _zeros(x, v)),
+        jac=lambda x, v: (-1.0 + zeros_of(x, v), zeros_of(x, v)),
         potential=lambda x: 0.5 * np.asarray(x, dtype=float) ** 2,
         conservative=True,
         equation=r"\ddot x + x = 0",
@@ -79,15 +75,15 @@ def duffing(eps: float) -> System:
     eps = val.finite("eps", eps)
     return System(
         "Duffing",
-        lambda x, v: -x - eps * np.asarray(x, dtype=float) ** 3 + _zeros(x, v),
+        lambda x, v: -x - eps * np.asarray(x, dtype=float) ** 3 + zeros_of(x, v),
         params={"eps": eps},
         jac=lambda x, v: (
-            -1.0 - 3.0 * eps * np.asarray(x, dtype=float) ** 2 + _zeros(x, v),
-            _zeros(x, v),
+            -1.0 - 3.0 * eps * np.asarray(x, dtype=float) ** 2 + zeros_of(x, v),
+            zeros_of(x, v),
         ),
         potential=lambda x: 0.5 * np.square(x) + 0.25 * eps * np.asarray(x, float) ** 4,
         conservative=True,
-        equation=r"\ddot x + x" + _term(eps, "x^3") + " = 0",
+        equation=r"\ddot x + x" + signed_term(eps, "x^3") + " = 0",
     )
 
 
@@ -107,15 +103,15 @@ def quadratic(eps: float) -> System:
     eps = val.finite("eps", eps)
     return System(
         "quadratic spring",
-        lambda x, v: -x - eps * np.asarray(x, dtype=float) ** 2 + _zeros(x, v),
+        lambda x, v: -x - eps * np.asarray(x, dtype=float) ** 2 + zeros_of(x, v),
         params={"eps": eps},
         jac=lambda x, v: (
-            -1.0 - 2.0 * eps * np.asarray(x, dtype=float) + _zeros(x, v),
-            _zeros(x, v),
+            -1.0 - 2.0 * eps * np.asarray(x, dtype=float) + zeros_of(x, v),
+            zeros_of(x, v),
         ),
         potential=lambda x: 0.5 * np.asarray(x, float) ** 2 + eps * np.asarray(x, float) ** 3 / 3,
         conservative=True,
-        equation=r"\ddot x + x" + _term(eps, "x^2") + " = 0",
+        equation=r"\ddot x + x" + signed_term(eps, "x^2") + " = 0",
     )
 
 
@@ -136,9 +132,9 @@ def pendulum(omega0: float = 1.0) -> System:
     w2 = val.positive("omega0", omega0) ** 2
     return System(
         "pendulum",
-        lambda x, v: -w2 * np.sin(x) + _zeros(x, v),
+        lambda x, v: -w2 * np.sin(x) + zeros_of(x, v),
         params={"omega0": math.sqrt(w2)},
-        jac=lambda x, v: (-w2 * np.cos(x) + _zeros(x, v), _zeros(x, v)),
+        jac=lambda x, v: (-w2 * np.cos(x) + zeros_of(x, v), zeros_of(x, v)),
         potential=lambda x: 2.0 * w2 * np.sin(0.5 * np.asarray(x, float)) ** 2,
         conservative=True,
         equation=r"\ddot\varphi + \omega_0^2\sin\varphi = 0",
@@ -167,11 +163,11 @@ def rotating_hoop(omega: float) -> System:
     w2 = val.nonnegative("omega", omega) ** 2
     return System(
         "rotating hoop",
-        lambda x, v: np.sin(x) * (w2 * np.cos(x) - 1.0) + _zeros(x, v),
+        lambda x, v: np.sin(x) * (w2 * np.cos(x) - 1.0) + zeros_of(x, v),
         params={"omega": math.sqrt(w2)},
         jac=lambda x, v: (
-            w2 * np.cos(2 * np.asarray(x, float)) - np.cos(x) + _zeros(x, v),
-            _zeros(x, v),
+            w2 * np.cos(2 * np.asarray(x, float)) - np.cos(x) + zeros_of(x, v),
+            zeros_of(x, v),
         ),
         potential=lambda x: -np.cos(x) + 0.25 * w2 * np.cos(2 * np.asarray(x, float)),
         conservative=True,
@@ -185,8 +181,21 @@ def rotating_hoop(omega: float) -> System:
 class PointOnCurve(System):
     """A point mass on a frictionless curve ``y(x)`` (see :func:`point_on_curve`).
 
-    Extra attributes: ``height`` (``y(x)``), ``slope`` (``y'(x)``), ``mass`` (the effective
-    inertia ``1 + y'(x)^2``) and ``y_expr`` (the sympy expression or None).
+    Attributes
+    ----------
+    height, slope : callable
+        ``y(x)`` and ``y'(x)``, vectorised.
+    mass : callable
+        The effective inertia ``1 + y'(x)^2``.
+    y_expr : sympy expression or None
+        The curve as given, or None when ``y`` was a callable.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s = point_on_curve(sp.Symbol("x") ** 2 / 2)
+    >>> s.y_expr, float(s.height(2.0)), float(s.slope(2.0)), float(s.mass(2.0))
+    (x**2/2, 2.0, 2.0, 5.0)
     """
 
     height: Callable[[Array], Array] | None = None
@@ -227,14 +236,14 @@ def point_on_curve(
     """
     g = val.positive("g", g)
     if isinstance(y, (sp.Basic, int, float)):
-        expr = _sym(sp.sympify(y), "y", ("x",))
+        expr = as_sympy(y, "y", ("x",))
         xs = next((s for s in expr.free_symbols if s.name == "x"), sp.Symbol("x"))
         vs = sp.Symbol("v")
         y1, y2 = sp.diff(expr, xs), sp.diff(expr, xs, 2)
         acc = -(y1 * y2 * vs**2 + g * y1) / (1 + y1**2)
-        h, h1 = _lambdify(expr, ("x",)), _lambdify(y1, ("x",))
-        h2 = _lambdify(y2, ("x",))
-        dfx, dfv = (_lambdify(sp.simplify(sp.diff(acc, s)), ("x", "v")) for s in (xs, vs))
+        h, h1 = lambdify_in(expr, ("x",)), lambdify_in(y1, ("x",))
+        h2 = lambdify_in(y2, ("x",))
+        dfx, dfv = (lambdify_in(sp.simplify(sp.diff(acc, s)), ("x", "v")) for s in (xs, vs))
         jac = lambda x, v: (dfx(x, v), dfv(x, v))  # noqa: E731
         eq = rf"(1 + y'^2)\ddot x + y'y''\dot x^2 + {g:g}\,y' = 0,\quad y = {sp.latex(expr)}"
     elif callable(y):
@@ -247,7 +256,8 @@ def point_on_curve(
 
     def accel(x: Array, v: Array) -> Array:
         s1, s2 = np.asarray(h1(x), float), np.asarray(h2(x), float)
-        return -(s1 * s2 * np.asarray(v, float) ** 2 + g * s1) / (1.0 + s1**2) + _zeros(x, v)
+        speed2 = np.asarray(v, float) ** 2
+        return -(s1 * s2 * speed2 + g * s1) / (1.0 + s1**2) + zeros_of(x, v)
 
     def mass(x: Array) -> Array:
         return 1.0 + np.asarray(h1(x), float) ** 2

@@ -1,10 +1,6 @@
 """Linearly damped oscillators as systems: the damped spring and the damped pendulum.
 
-Every factory returns the textbook's dimensionless form ``x'' = accel(x, v)`` with a
-vectorised ``accel``, its analytic Jacobian, the potential or first integral where one
-exists, the equation in LaTeX and a stiffness hint for :func:`oscillators.simulate`.
-Parameters are validated: a bad value raises ``ValueError`` naming the parameter and its
-admissible range.
+What every factory returns is described in :mod:`oscillators.models`.
 
 Examples
 --------
@@ -19,7 +15,7 @@ import numpy as np
 
 from oscillators.core import validate as val
 from oscillators.core.system import System
-from oscillators.models._terms import _damping_stiffness, _term, _zeros
+from oscillators.models._terms import damping_stiffness, signed_term, zeros_of
 
 __all__ = ["damped_pendulum", "linear_damped"]
 
@@ -40,13 +36,13 @@ def linear_damped(delta: float) -> System:
     delta = val.finite("delta", delta)
     return System(
         "linear damped",
-        lambda x, v: -np.asarray(x, float) - 2 * delta * np.asarray(v, float) + _zeros(x, v),
+        lambda x, v: -np.asarray(x, float) - 2 * delta * np.asarray(v, float) + zeros_of(x, v),
         params={"delta": delta},
-        jac=lambda x, v: (-1.0 + _zeros(x, v), -2 * delta + _zeros(x, v)),
+        jac=lambda x, v: (-1.0 + zeros_of(x, v), -2 * delta + zeros_of(x, v)),
         potential=lambda x: 0.5 * np.asarray(x, float) ** 2,
         conservative=delta == 0,
-        stiffness=_damping_stiffness(delta),
-        equation=r"\ddot x" + _term(2 * delta, r"\dot x") + " + x = 0",
+        stiffness=damping_stiffness(delta),
+        equation=r"\ddot x" + signed_term(2 * delta, r"\dot x") + " + x = 0",
     )
 
 
@@ -67,12 +63,12 @@ def damped_pendulum(delta: float) -> System:
     delta = val.nonnegative("delta", delta)
     return System(
         "damped pendulum",
-        lambda x, v: -np.sin(x) - 2 * delta * np.asarray(v, float) + _zeros(x, v),
+        lambda x, v: -np.sin(x) - 2 * delta * np.asarray(v, float) + zeros_of(x, v),
         params={"delta": delta},
-        jac=lambda x, v: (-np.cos(x) + _zeros(x, v), -2 * delta + _zeros(x, v)),
+        jac=lambda x, v: (-np.cos(x) + zeros_of(x, v), -2 * delta + zeros_of(x, v)),
         potential=lambda x: 2.0 * np.sin(0.5 * np.asarray(x, float)) ** 2,
         conservative=delta == 0,
-        stiffness=_damping_stiffness(delta),
+        stiffness=damping_stiffness(delta),
         equation=rf"\ddot\varphi + {2 * delta:g}\,\dot\varphi + \sin\varphi = 0",
         coordinate=r"\varphi",
         angle=True,

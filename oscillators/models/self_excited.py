@@ -1,10 +1,6 @@
 """Self-excited oscillators as systems: van der Pol, Rayleigh, Lienard, weakly nonlinear.
 
-Every factory returns the textbook's dimensionless form ``x'' = accel(x, v)`` with a
-vectorised ``accel``, its analytic Jacobian, the potential or first integral where one
-exists, the equation in LaTeX and a stiffness hint for :func:`oscillators.simulate`.
-Parameters are validated: a bad value raises ``ValueError`` naming the parameter and its
-admissible range.
+What every factory returns is described in :mod:`oscillators.models`.
 
 Examples
 --------
@@ -24,7 +20,13 @@ import sympy as sp
 
 from oscillators.core import validate as val
 from oscillators.core.system import System
-from oscillators.models._terms import _function_of_x, _lambdify, _latex, _sym, _zeros
+from oscillators.models._terms import (
+    as_sympy,
+    function_of_x,
+    lambdify_in,
+    latex_or,
+    zeros_of,
+)
 
 __all__ = ["WeaklyNonlinear", "lienard_system", "rayleigh", "van_der_pol", "weakly_nonlinear"]
 
@@ -54,7 +56,7 @@ def van_der_pol(mu: float) -> System:
 
     def jac(x: Array, v: Array) -> tuple[Array, Array]:
         x, v = np.asarray(x, float), np.asarray(v, float)
-        return -1.0 - 2.0 * mu * x * v, -mu * (x * x - 1.0) + _zeros(x, v)
+        return -1.0 - 2.0 * mu * x * v, -mu * (x * x - 1.0) + zeros_of(x, v)
 
     return System(
         "van der Pol",
@@ -92,8 +94,8 @@ def rayleigh(eps: float) -> System:
         accel,
         params={"eps": eps},
         jac=lambda x, v: (
-            -1.0 + _zeros(x, v),
-            eps * (1.0 - np.asarray(v, float) ** 2) + _zeros(x, v),
+            -1.0 + zeros_of(x, v),
+            eps * (1.0 - np.asarray(v, float) ** 2) + zeros_of(x, v),
         ),
         potential=lambda x: 0.5 * np.asarray(x, float) ** 2,
         conservative=eps == 0,
@@ -122,24 +124,24 @@ def lienard_system(f: Any, g: Any, *, stiffness: float = 1.0) -> System:
     (2.0, [-3.0, 0.0])
     """
     stiffness = val.in_range("stiffness", stiffness, 1.0)
-    (f0, f1), fexpr = _function_of_x(f, "f", 1)
-    (g0, g1), gexpr = _function_of_x(g, "g", 1)
+    (f0, f1), fexpr = function_of_x(f, "f", 1)
+    (g0, g1), gexpr = function_of_x(g, "g", 1)
 
     def accel(x: Array, v: Array) -> Array:
-        return -np.asarray(f0(x), float) * np.asarray(v, float) - g0(x) + _zeros(x, v)
+        return -np.asarray(f0(x), float) * np.asarray(v, float) - g0(x) + zeros_of(x, v)
 
     jac = None
     if f1 is not None and g1 is not None:
 
         def jac(x: Array, v: Array) -> tuple[Array, Array]:
             v = np.asarray(v, float)
-            return -f1(x) * v - g1(x) + _zeros(x, v), -f0(x) + _zeros(x, v)
+            return -f1(x) * v - g1(x) + zeros_of(x, v), -f0(x) + zeros_of(x, v)
 
     potential = None
     if gexpr is not None:
         xs = next((s for s in gexpr.free_symbols if s.name == "x"), sp.Symbol("x"))
-        potential = _lambdify(sp.integrate(gexpr, (xs, 0, xs)), ("x",))
-    eq = rf"\ddot x + \left({_latex(fexpr, 'f(x)')}\right)\dot x + {_latex(gexpr, 'g(x)')} = 0"
+        potential = lambdify_in(sp.integrate(gexpr, (xs, 0, xs)), ("x",))
+    eq = rf"\ddot x + \left({latex_or(fexpr, 'f(x)')}\right)\dot x + {latex_or(gexpr, 'g(x)')} = 0"
     return System(
         "Liénard", accel, params={}, jac=jac, potential=potential, stiffness=stiffness, equation=eq
     )
@@ -149,8 +151,20 @@ def lienard_system(f: Any, g: Any, *, stiffness: float = 1.0) -> System:
 class WeaklyNonlinear(System):
     """``x'' + x = eps f(x, v)`` (textbook Eq. (5.27)); see :func:`weakly_nonlinear`.
 
-    Extra attributes: ``f`` (the vectorised callable ``f(x, v)``) and ``f_expr`` (the sympy
-    expression in the symbols ``x``, ``v``, or None when ``f`` was given as a callable).
+    Attributes
+    ----------
+    f : callable
+        The vectorised perturbation ``f(x, v)``.
+    f_expr : sympy expression or None
+        ``f`` in the caller's symbols ``x``, ``v``, or None when ``f`` was a callable.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, v = sp.symbols("x v")
+    >>> s = weakly_nonlinear((1 - x**2) * v, 0.1)        # van der Pol, mu = 0.1
+    >>> s.f_expr, float(s.f(2.0, 1.0)), s.params
+    (v*(1 - x**2), -3.0, {'eps': 0.1})
     """
 
     f: Callable[[Array, Array], Array] | None = None
@@ -177,14 +191,14 @@ def weakly_nonlinear(f: Any, eps: float) -> WeaklyNonlinear:
     """
     eps = val.finite("eps", eps)
     if isinstance(f, (sp.Basic, int, float)):
-        expr = _sym(sp.sympify(f), "f", ("x", "v"))
+        expr = as_sympy(f, "f", ("x", "v"))
         # real symbols for the numerics, so that e.g. d|x|/dx = sign(x) becomes numpy code;
         # f_expr keeps the caller's symbols
         real = expr.subs({s: sp.Symbol(s.name, real=True) for s in expr.free_symbols})
-        fn = _lambdify(real, ("x", "v"))
+        fn = lambdify_in(real, ("x", "v"))
         syms = {s.name: s for s in real.free_symbols}
-        fx = _lambdify(sp.diff(real, syms["x"]) if "x" in syms else sp.S(0), ("x", "v"))
-        fv = _lambdify(sp.diff(real, syms["v"]) if "v" in syms else sp.S(0), ("x", "v"))
+        fx = lambdify_in(sp.diff(real, syms["x"]) if "x" in syms else sp.S(0), ("x", "v"))
+        fv = lambdify_in(sp.diff(real, syms["v"]) if "v" in syms else sp.S(0), ("x", "v"))
         jac = lambda x, v: (-1.0 + eps * fx(x, v), eps * fv(x, v))  # noqa: E731
         names = {sym: r"\dot x" for sym in expr.free_symbols if sym.name == "v"}
         eq = rf"\ddot x + x = {eps:g}\,\left({sp.latex(expr, symbol_names=names)}\right)"
@@ -192,7 +206,7 @@ def weakly_nonlinear(f: Any, eps: float) -> WeaklyNonlinear:
         expr, jac = None, None
 
         def fn(x: Array, v: Array) -> Array:
-            return np.asarray(f(x, v), float) + _zeros(x, v)
+            return np.asarray(f(x, v), float) + zeros_of(x, v)
 
         eq = rf"\ddot x + x = {eps:g}\,f(x, \dot x)"
     else:

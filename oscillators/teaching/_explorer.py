@@ -4,7 +4,8 @@ An explorer of the book is a pure drawing function (``draw(*values) -> Figure``)
 row of controls; :func:`explorer` wires them: whenever a control moves, the output area
 is cleared and shows ``draw`` of the current values. A drawing that cannot be made for
 the chosen values (a ``ValueError``, e.g. no cycle for these parameters) prints why
-instead of breaking the widget.
+instead of breaking the widget. :func:`headless` builds an explorer outside a notebook
+(a script, a doctest) without printing anything.
 
 Examples
 --------
@@ -16,16 +17,17 @@ Examples
 >>> def draw(a):
 ...     seen.append(a)
 ...     return plt.figure()
->>> import contextlib, io
->>> with contextlib.redirect_stdout(io.StringIO()):  # headless, the figures print as text
-...     box = explorer(draw, [w.FloatSlider(value=1.0, description="a")])
-...     box.children[0].children[0].value = 2.0
+>>> box = headless(explorer, draw, [w.FloatSlider(value=1.0, description="a")])
+>>> slider = box.children[0].children[0]
+>>> headless(setattr, slider, "value", 2.0)            # moving the slider redraws
 >>> seen
 [1.0, 2.0]
 """
 
 from __future__ import annotations
 
+import contextlib
+import io
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -33,6 +35,7 @@ import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
 __all__ = []
+
 
 def explorer(
     draw: Callable[..., Figure],
@@ -82,3 +85,21 @@ def explorer(
         control.observe(redraw, names="value")
     redraw()
     return w.VBox([w.HBox(list(controls)), out])
+
+
+def headless(make: Callable[..., Any], /, *args: Any, **kwargs: Any) -> Any:
+    """``make(*args, **kwargs)`` with its standard output swallowed.
+
+    Outside a notebook an explorer's output area prints the text form of each figure it
+    shows (and terminal control codes when it clears); this builds the explorer, for a
+    script or a doctest, without that text.
+
+    Examples
+    --------
+    >>> from oscillators.teaching.explorers import hoop_explorer
+    >>> box = headless(hoop_explorer, omega=1.5)
+    >>> [(s.description, s.value, s.max) for s in box.children[0].children]
+    [('ω', 1.5, 3.0)]
+    """
+    with contextlib.redirect_stdout(io.StringIO()):
+        return make(*args, **kwargs)

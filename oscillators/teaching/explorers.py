@@ -3,7 +3,10 @@
 Each explorer is a thin widget around a drawing function of :mod:`oscillators.figures`:
 it redraws that figure when a slider moves. In the static HTML a chapter shows the
 drawing for the default values; run the notebook in JupyterLab or Colab to move the
-sliders.
+sliders. Every explorer returns an ``ipywidgets.VBox``: ``children[0]`` is the row of
+controls, ``children[-1]`` the output area; the parameters set the controls' initial
+values. :func:`oscillators.teaching._explorer.headless` builds one in a script or a
+doctest without printing anything.
 
 Examples
 --------
@@ -19,17 +22,17 @@ from __future__ import annotations
 from typing import Any
 
 from oscillators.asymptotics.relaxation import RelaxationResult, relaxation
-from oscillators.figures.asymptotic_comparison import (
+from oscillators.figures import (
+    draw_coulomb,
+    draw_damped_pendulum,
+    draw_duffing_comparison,
     draw_envelope_comparison,
+    draw_hoop,
     draw_relaxation_comparison,
+    draw_stick_slip,
+    draw_turbulent,
+    draw_van_der_pol,
 )
-from oscillators.figures.coulomb import draw_coulomb
-from oscillators.figures.damped_pendulum import draw_damped_pendulum
-from oscillators.figures.duffing import draw_duffing_comparison
-from oscillators.figures.hoop import draw_hoop
-from oscillators.figures.limit_cycles import draw_van_der_pol
-from oscillators.figures.staircase import draw_turbulent
-from oscillators.figures.stick_slip import draw_stick_slip
 from oscillators.teaching._explorer import explorer
 
 __all__ = [
@@ -44,11 +47,29 @@ __all__ = [
     "van_der_pol_explorer",
 ]
 
+
 def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
                      t_end: float = 60.0) -> Any:
-    """Sliders for ε, a and the order; redraws :func:`draw_duffing_comparison`.
+    """Sliders for ε, a and the order; redraws
+    :func:`~oscillators.figures.draw_duffing_comparison`.
 
-    Returns the widget box; its ``children[-1]`` is the output area.
+    Parameters
+    ----------
+    eps : float
+        Nonlinearity, slider from -0.9 to 2.
+    a : float
+        Amplitude, 0.1 to 1.
+    order : int
+        Order of the Lindstedt-Poincaré approximation, 0 to 6.
+    t_end : float
+        Length of the comparison (fixed).
+
+    Examples
+    --------
+    >>> from oscillators.teaching._explorer import headless
+    >>> box = headless(duffing_explorer, eps=0.5, a=1.0, order=2)
+    >>> [s.value for s in box.children[0].children], box.children[0].children[2].max
+    ([0.5, 1.0, 2], 6)
     """
     import ipywidgets as w
 
@@ -61,7 +82,20 @@ def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
 
 
 def hoop_explorer(omega: float = 2.0) -> Any:
-    """A slider for the spin rate ω of the hoop; redraws :func:`draw_hoop`."""
+    """A slider for the spin rate ω of the hoop; redraws :func:`~oscillators.figures.draw_hoop`.
+
+    Parameters
+    ----------
+    omega : float
+        Spin rate, 0 to 3 (the bottom turns unstable at 1).
+
+    Examples
+    --------
+    >>> from oscillators.teaching._explorer import headless
+    >>> (omega,) = headless(hoop_explorer, omega=1.5).children[0].children
+    >>> omega.description, omega.value, (omega.min, omega.max)
+    ('ω', 1.5, (0.0, 3.0))
+    """
     import ipywidgets as w
 
     return explorer(draw_hoop,
@@ -71,9 +105,24 @@ def hoop_explorer(omega: float = 2.0) -> Any:
 def envelope_explorer(
     f: Any = "(1 - x**2)*v", eps: float = 0.1, a0: float = 4.0
 ) -> Any:
-    """Sliders for ``eps`` and ``a0``; redraws :func:`draw_envelope_comparison`.
+    """Sliders for ``eps`` and ``a0``; redraws
+    :func:`~oscillators.figures.draw_envelope_comparison` for the damping ``f(x, v)``.
 
-    Returns the widget box; its ``children[-1]`` is the output area.
+    Parameters
+    ----------
+    f : str or sympy expression
+        The right-hand side ``f(x, v)`` of ``x'' + x = eps f`` (fixed).
+    eps : float
+        Small parameter, 0.01 to 1.
+    a0 : float
+        Initial amplitude, 0.1 to 5.
+
+    Examples
+    --------
+    >>> import inspect
+    >>> from oscillators.teaching.explorers import envelope_explorer
+    >>> {k: p.default for k, p in inspect.signature(envelope_explorer).parameters.items()}
+    {'f': '(1 - x**2)*v', 'eps': 0.1, 'a0': 4.0}
     """
     import ipywidgets as w
 
@@ -83,9 +132,23 @@ def envelope_explorer(
 
 
 def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
-    """A logarithmic slider for ``mu`` (1 to 1000); redraws :func:`draw_relaxation_comparison`.
+    """A logarithmic slider for ``mu`` (1 to 1000); redraws
+    :func:`~oscillators.figures.draw_relaxation_comparison`.
 
-    Returns the widget box; its ``children[-1]`` is the output area.
+    Parameters
+    ----------
+    phi : str, sympy expression or RelaxationResult
+        The damping function of ``x'' + x + mu phi(x) x' = 0`` (fixed; analysed once).
+    mu : float
+        Initial ``mu``.
+
+    Examples
+    --------
+    >>> from oscillators.teaching._explorer import headless
+    >>> box = headless(relaxation_explorer, "x**2 - 1", mu=100.0)
+    >>> mu = box.children[0].children[0]                  # a logarithmic slider, 1 to 1000
+    >>> mu.value, mu.base, (mu.min, mu.max)
+    (100.0, 10.0, (0.0, 3.0))
     """
     import ipywidgets as w
 
@@ -96,9 +159,20 @@ def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
 
 
 def damped_pendulum_explorer(delta: float = 0.1) -> Any:
-    """A slider for Lehr's damping ratio; redraws :func:`draw_damped_pendulum`.
+    """A slider for Lehr's damping ratio; redraws
+    :func:`~oscillators.figures.draw_damped_pendulum`.
 
-    Returns the widget box; its ``children[-1]`` is the output area.
+    Parameters
+    ----------
+    delta : float
+        Damping ratio, 0 to 1.5 (six starts, integrated to ``t = 30``).
+
+    Examples
+    --------
+    >>> import inspect
+    >>> from oscillators.teaching.explorers import damped_pendulum_explorer
+    >>> inspect.signature(damped_pendulum_explorer).parameters["delta"].default
+    0.1
     """
     import ipywidgets as w
 
@@ -107,9 +181,23 @@ def damped_pendulum_explorer(delta: float = 0.1) -> Any:
 
 
 def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
-    """Sliders for ``f0/k`` and the release point; redraws :func:`draw_coulomb`.
+    """Sliders for ``f0/k`` and the release point; redraws
+    :func:`~oscillators.figures.draw_coulomb`.
 
-    Returns the widget box; its ``children[-1]`` is the output area.
+    Parameters
+    ----------
+    c0 : float
+        ``f0/k``, the half-width of the sticky zone, 0.05 to 1.5.
+    x0 : float
+        Release point (at rest), -6 to 6; a release inside the sticky zone prints why
+        nothing moves instead of a figure.
+
+    Examples
+    --------
+    >>> from oscillators.teaching._explorer import headless
+    >>> box = headless(coulomb_explorer, c0=0.5, x0=-4.2)
+    >>> {s.description: s.value for s in box.children[0].children}
+    {'f0/k': 0.5, 'x0': -4.2}
     """
     import ipywidgets as w
 
@@ -120,9 +208,24 @@ def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
 
 def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "linear") -> Any:
     """Sliders for ``alpha`` and the release point, and the potential; redraws
-    :func:`draw_turbulent`.
+    :func:`~oscillators.figures.draw_turbulent`.
 
-    Returns the widget box; its ``children[-1]`` is the output area.
+    Parameters
+    ----------
+    alpha : float
+        Coefficient of the quadratic damping, 0.1 to 3.
+    x0 : float
+        Release point, -3.1 to 3.1.
+    potential : {"linear", "pendulum"}
+        The restoring force (a dropdown).
+
+    Examples
+    --------
+    >>> from oscillators.teaching._explorer import headless
+    >>> box = headless(turbulent_explorer, potential="pendulum")
+    >>> alpha, x0, potential = box.children[0].children
+    >>> potential.options, potential.value, alpha.value
+    (('linear', 'pendulum'), 'pendulum', 1.0)
     """
     import ipywidgets as w
 
@@ -133,9 +236,22 @@ def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "l
 
 
 def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0) -> Any:
-    """Sliders for ``mu`` (log scale) and the start ``x0``; redraws :func:`draw_van_der_pol`.
+    """Sliders for ``mu`` (log scale) and the start ``x0``; redraws
+    :func:`~oscillators.figures.draw_van_der_pol`.
 
-    Returns the widget box; its ``children[-1]`` is the output area.
+    Parameters
+    ----------
+    mu : float
+        Initial ``mu``; the logarithmic slider runs from 0.01 to about 31.6.
+    x0 : float
+        Start ``(x0, 0)``, 0.1 to 5.
+
+    Examples
+    --------
+    >>> from oscillators.teaching._explorer import headless
+    >>> sliders = headless(van_der_pol_explorer, mu=1.0, x0=4.0).children[0].children
+    >>> [type(s).__name__ for s in sliders], [s.value for s in sliders]
+    (['FloatLogSlider', 'FloatSlider'], [1.0, 4.0])
     """
     import ipywidgets as w
 
@@ -146,7 +262,22 @@ def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0) -> Any:
 
 def stick_slip_explorer(v0: float = 0.5, delta: float = 0.01) -> Any:
     """Sliders for the belt speed ``v0`` and the damping ``delta``; redraws
-    :func:`draw_stick_slip`. Returns the widget box; ``children[-1]`` is the output."""
+    :func:`~oscillators.figures.draw_stick_slip`.
+
+    Parameters
+    ----------
+    v0 : float
+        Belt speed, 0.05 to 1.5.
+    delta : float
+        Damping ratio, 0 to 0.2; where there is no stick-slip cycle the output says so.
+
+    Examples
+    --------
+    >>> from oscillators.teaching._explorer import headless
+    >>> v0, delta = headless(stick_slip_explorer, v0=0.5, delta=0.01).children[0].children
+    >>> v0.value, delta.value, delta.readout_format
+    (0.5, 0.01, '.3f')
+    """
     import ipywidgets as w
 
     controls = [w.FloatSlider(value=v0, min=0.05, max=1.5, step=0.05, description="v0"),

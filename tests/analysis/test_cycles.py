@@ -23,7 +23,7 @@ def test_vdp_period_matches_small_mu_series(mu):
     lc = limit_cycle(osc.van_der_pol(mu))
     series = 1 + mu**2 / 16 - 5 * mu**4 / 3072
     assert lc.period / (2 * math.pi) == pytest.approx(series, abs=1e-3 * mu**6 + 1e-11)
-    assert lc.stable and lc.success
+    assert lc.stable
 
 
 @pytest.mark.parametrize("mu", [0.01, 0.1, 0.3])
@@ -251,9 +251,46 @@ def test_no_cycle_errors():
 def test_empty_scan_and_non_isolated_orbits():
     scan = limit_cycles(osc.van_der_pol(0.5), (2.5, 4.0), n=4)
     assert len(scan) == 0 and np.all(scan.displacement < 0)
-    centre = System("centre", lambda x, v: -x + 0 * v)  # not flagged conservative
+    # damped, not flagged conservative, yet a centre: reversible under (x, v, t) -> (x, -v, -t)
+    centre = System("reversible centre", lambda x, v: -x * (1 + v**2))
     with pytest.raises(NoCycleError, match="not isolated"):
         limit_cycle(centre)
+
+
+def test_message_says_how_the_cycle_was_found_and_how_accurately():
+    lc = limit_cycle(osc.van_der_pol(1000.0))
+    assert lc.message.startswith("Newton iteration on the half-turn map of section 'v=0' "
+                                 "(LSODA, Liénard coordinates) from a = 2: converged after ")
+    assert f"after {lc.iterations} map evaluations" in lc.message
+    assert "section point good to about" in lc.message and "|P(a) - a| = " in lc.message
+    assert lc.orbit.message == lc.message
+    full = limit_cycle(osc.van_der_pol(1.0), symmetric=False, section="x=0", method="Radau")
+    assert "the return map of section 'x=0' (Radau, phase coordinates)" in full.message
+    s = osc.weakly_nonlinear(sp.sin(V), 0.1)
+    scan = limit_cycles(s, (2.0, 12.0), n=11, rtol=1e-8)
+    assert "inside the scan bracket [3, 4]" in scan[0].message
+    assert not hasattr(lc, "success")  # a cycle that is not found raises NoCycleError
+
+
+def _vdp_named(name: str, value: float) -> System:
+    """Van der Pol with its parameter under any name: the finder must not read names."""
+    return System(f"van der Pol ({name})", lambda x, v: -x - value * (x * x - 1) * v,
+                  params={name: value})
+
+
+@pytest.mark.parametrize("name", ["mu", "k", "damping_strength"])
+def test_accepted_systems_do_not_depend_on_parameter_names(name):
+    # no damping at all (accel independent of v) is refused, under any parameter name
+    with pytest.raises(ValueError, match="no damping"):
+        limit_cycle(_vdp_named(name, 0.0))
+    with pytest.raises(ValueError, match="no damping"):
+        return_map(_vdp_named(name, 0.0), 1.0)
+    # negative damping at the origin (self-excited) gives the stable cycle...
+    lc = limit_cycle(_vdp_named(name, 1.0))
+    assert lc.stable and lc.period == pytest.approx(limit_cycle(osc.van_der_pol(1.0)).period)
+    # ... positive damping there the unstable one (van der Pol reversed in time), by any name
+    lc = limit_cycle(_vdp_named(name, -1.0))
+    assert not lc.stable and lc.amplitude == pytest.approx(2.00862, abs=1e-5)
 
 
 @pytest.mark.parametrize(
@@ -279,8 +316,10 @@ def test_bad_input_limit_cycle(kwargs, match):
 
 
 def test_bad_systems():
-    with pytest.raises(ValueError, match="mu must be > 0"):
+    with pytest.raises(ValueError, match="conservative"):
         limit_cycle(osc.van_der_pol(0.0))
+    with pytest.raises(ValueError, match="no damping"):
+        limit_cycle(System("centre", lambda x, v: -x + 0 * v))  # not flagged conservative
     with pytest.raises(ValueError, match="conservative"):
         limit_cycle(osc.duffing(1.0))
     with pytest.raises(ValueError, match="System"):

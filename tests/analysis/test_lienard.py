@@ -131,3 +131,16 @@ def test_bad_input():
         parse_expression(3)
     with pytest.raises(ValueError):
         lienard_conditions(sp.Eq(x, 1), "x")
+
+
+def test_text_is_read_by_the_shared_grammar_naming_the_argument():
+    with pytest.raises(ValueError, match=r"^g: calling open"):
+        lienard_conditions("x^2 - 1", "open('f')")
+    with pytest.raises(ValueError, match=r"^expression: "):
+        parse_expression("2x")
+
+
+def test_numbers_and_parameter_values_are_exact():
+    assert lienard_conditions(math.sqrt(2), "x").f == sp.sqrt(2)  # a float is identified
+    res = lienard_conditions(mu * (x**2 - 1), "x", params={"mu": 0.5})
+    assert res.f == (sp.Symbol("x", real=True) ** 2 - 1) / 2

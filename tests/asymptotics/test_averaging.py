@@ -8,6 +8,7 @@ import sympy as sp
 from scipy.integrate import quad, solve_ivp
 from scipy.special import j1, jn_zeros
 
+from oscillators.asymptotics import CycleAmplitude
 from oscillators.asymptotics.averaging import averaging
 from oscillators.asymptotics.lindstedt import lindstedt
 from oscillators.core.system import System
@@ -93,7 +94,7 @@ def test_nonzero_frequency_correction_matches_lindstedt():
     eps = ll.symbols.eps
     assert sp.expand(res.omega1 * eps - ll.omega_terms[1]) == 0
     assert res.frequency_at(2.0, 0.1) == pytest.approx(1 + 0.1 * 1.5)
-    assert res.cycles == []
+    assert res.cycles == ()
     assert averaging(lambda x, v: -(x**3)).omega1_at(2.0) == pytest.approx(1.5, rel=1e-10)
     assert _quad_omega1(lambda x, v: -(x**3), 2.0) == pytest.approx(1.5, rel=1e-10)
 
@@ -111,7 +112,7 @@ def test_stable_cycle_amplitudes(f, stable):
     for res in (averaging(f), averaging(CASES_BY_F[f])):
         cycles = res.cycles
         assert [c.stable for c in cycles] == [True] * len(stable)
-        assert cycles.amplitudes == pytest.approx(stable, abs=1e-9)
+        assert [c.amplitude for c in cycles] == pytest.approx(stable, abs=1e-9)
         assert all(c.slope < 0 for c in cycles)
 
 
@@ -127,14 +128,25 @@ def test_exercise_5_8_cycles_are_zeros_of_j1():
     zeros = jn_zeros(1, 4)
     for res in (averaging("sin(v)"), averaging(lambda x, v: np.sin(v))):
         cycles = res.cycles
-        assert cycles.amplitudes == pytest.approx(zeros[:3], abs=1e-8)
+        assert [c.amplitude for c in cycles] == pytest.approx(zeros[:3], abs=1e-8)
         assert [c.stable for c in cycles] == [True, False, True]
         # textbook values 3.83171, 10.1735 (stable) and 7.01559 (unstable between them)
         assert cycles[0].amplitude == pytest.approx(3.83171, abs=5e-6)
         assert cycles[1].amplitude == pytest.approx(7.01559, abs=5e-6)
         assert cycles[2].amplitude == pytest.approx(10.1735, abs=5e-5)
-        wider = res.cycles(a_max=14)
-        assert wider.amplitudes == pytest.approx(zeros[:4], abs=1e-8)
+        wider = res.find_cycles(a_max=14)
+        assert [c.amplitude for c in wider] == pytest.approx(zeros[:4], abs=1e-8)
+        assert res.find_cycles() == cycles
+
+
+def test_cycles_are_a_plain_tuple_and_find_cycles_rescans():
+    res = averaging("sin(v)")
+    assert type(res.cycles) is tuple and not callable(res.cycles)
+    assert all(isinstance(c, CycleAmplitude) for c in res.cycles)
+    assert res.cycles is res.cycles  # computed once
+    narrow = res.find_cycles(a_max=9.0, a_min=5.0, samples=50)
+    assert type(narrow) is tuple and [c.stable for c in narrow] == [False]
+    assert narrow[0].amplitude == pytest.approx(jn_zeros(1, 2)[1], abs=1e-10)
 
 
 def _integrate_amplitude(rate, a0: float, etas: np.ndarray) -> np.ndarray:
@@ -222,7 +234,7 @@ def test_other_amplitude_symbol_and_fallback_expression():
     a = 1.3
     expected = _quad_a_eta(lambda x, v: np.exp(-(x**2)) * v, a)
     assert res.a_eta_at(a) == pytest.approx(expected, rel=1e-9)
-    assert res.cycles == []
+    assert res.cycles == ()
 
 
 def test_scalar_and_array_outputs():
@@ -262,9 +274,9 @@ def test_bad_arguments_of_the_result():
         lambda: res.envelope(-1.0, 1.0),
         lambda: res.envelope(1.0, -1.0),
         lambda: res.envelope(1.0, np.inf),
-        lambda: res.cycles(a_max=-1.0),
-        lambda: res.cycles(a_max=2.0, a_min=3.0),
-        lambda: res.cycles(samples=3),
+        lambda: res.find_cycles(a_max=-1.0),
+        lambda: res.find_cycles(a_max=2.0, a_min=3.0),
+        lambda: res.find_cycles(samples=3),
         lambda: res.frequency_at(1.0, np.nan),
         lambda: averaging("(1 - x^2)*v", a=5),
     ):

@@ -6,8 +6,9 @@ import json
 import pytest
 import sympy
 
-from bookkit.checktable import CheckFailure, CheckTable, printed_tolerance
-from bookkit.sphinxext import _CHECKS
+from bookkit.checktable import CheckFailure, CheckTable
+from bookkit.sphinxext import CHECK_TABLE_HTML
+from bookkit.textbook_values import printed_tolerance
 
 
 @pytest.mark.parametrize(
@@ -117,7 +118,7 @@ def test_value_entries():
 def test_html_carries_rows_for_the_coverage_page():
     t = CheckTable("Section 5.1")
     t.number("period", "6.312", 6.3121, ref="Exercise 5.3")
-    match = _CHECKS.search(t.to_html())
+    match = CHECK_TABLE_HTML.search(t.to_html())
     data = json.loads(html.unescape(match.group(1)))
     assert data["page"] == "Section 5.1"
     assert data["entries"][0]["name"] == "period" and data["entries"][0]["passed"] is True
@@ -158,3 +159,55 @@ def test_cross_checks_need_a_tolerance_and_can_fail():
         t.agree("no tolerance", 1.0, 1.0)
     with pytest.raises(ValueError, match="reference"):
         t.agree("nan", float("nan"), 1.0, rel=1e-3)
+
+
+# -- the textbook formulas go through the one whitelist grammar -----------------------------
+def test_textbook_formulas_are_never_evaluated(monkeypatch):
+    import builtins
+
+    import sympy.parsing.sympy_parser as sympy_parser
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("eval/sympify/parse_expr called on an authored formula")
+
+    tau = sympy.Symbol("tau", real=True)
+    x1 = sympy.Function("x_1")(tau)
+    monkeypatch.setattr(builtins, "eval", forbidden)
+    monkeypatch.setattr(sympy, "sympify", forbidden)
+    monkeypatch.setattr(sympy_parser, "parse_expr", forbidden)
+    t = CheckTable("test")
+    t.formula("correction", "Derivative(x_1(tau), (tau, 2)) + x_1(tau) - cos(3*tau)/4",
+              x1.diff(tau, 2) + x1 - sympy.cos(3 * tau) / 4)
+    t.number("K(1/6)", "elliptic_k(1/6)", float(sympy.elliptic_k(sympy.Rational(1, 6))))
+    assert t.ok
+
+
+def test_textbook_names_unknown_calls_and_constants():
+    eps = sympy.Symbol("eps", positive=True)
+    t = CheckTable("test")
+    # eps means the computed (positive) symbol; b is a new plain symbol; w an undefined function
+    t.formula("names", "sqrt(eps**2) + b", eps + sympy.Symbol("b"))
+    t.formula("undefined function", "w(eps)**2", sympy.Function("w")(eps) ** 2)
+    t.formula("powers with symbols", "E**(-eps) + 2**eps", sympy.exp(-eps) + 2**eps)
+    t.formula("Rational, Abs and besselj", "Rational(3, 8)*Abs(-eps) + besselj(1, eps)",
+              3 * eps / 8 + sympy.besselj(1, eps))
+    t.formula("oo and I", "I**2 + 1/oo", sympy.Integer(-1))
+    assert t.ok, t.to_text()
+
+
+def test_textbook_decimals_are_exact():
+    t = CheckTable("test")
+    t.formula("decimal", "0.375*a", sympy.Rational(3, 8) * sympy.Symbol("a"))
+    assert t.ok and t.entries[0].textbook == "3*a/8"
+
+
+@pytest.mark.parametrize("text", ["__import__('os').system('ls')", "a.__class__", "'text'",
+                                  "lambda: 1", "a if a else 1", "[a, 1]", "2a", "a**(10**6)"])
+def test_textbook_formulas_outside_the_grammar_are_refused_naming_the_argument(text):
+    a = sympy.Symbol("a")
+    with pytest.raises(ValueError, match=r"^textbook: "):
+        CheckTable("test").formula("bad", text, a)
+    with pytest.raises(ValueError, match=r"^erratum: "):
+        CheckTable("test").formula("bad", "a", a, erratum=text)
+    with pytest.raises(ValueError, match=r"^textbook: "):
+        CheckTable("test").number("bad", text, 1.0)

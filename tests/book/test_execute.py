@@ -2,6 +2,7 @@
 
 import pathlib
 
+from bookkit import cache as nbcache
 from bookkit import execute
 from bookkit.package_hash import package_hash
 
@@ -18,11 +19,11 @@ def test_toc_notebooks_are_the_chapters_of_the_table_of_contents():
 
 def test_cache_is_emptied_when_the_package_changed(tmp_path):
     cache = tmp_path / "cache"
-    assert execute.fresh_cache(cache)  # no cache yet
+    assert nbcache.fresh_cache(cache)  # no cache yet
     (cache / "executed.txt").write_text("outputs")
-    assert not execute.fresh_cache(cache)  # same package: kept
+    assert not nbcache.fresh_cache(cache)  # same package: kept
     assert (cache / "executed.txt").exists()
-    (cache / execute.STAMP).write_text("0" * 64 + "\n")  # outputs of other package code
-    assert execute.fresh_cache(cache)
+    (cache / nbcache.STAMP).write_text("0" * 64 + "\n")  # outputs of other package code
+    assert nbcache.fresh_cache(cache)
     assert not (cache / "executed.txt").exists()
-    assert (cache / execute.STAMP).read_text().strip() == package_hash()
+    assert (cache / nbcache.STAMP).read_text().strip() == package_hash()

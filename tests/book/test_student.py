@@ -1,4 +1,4 @@
-"""Tests of the student edition (bookkit.student).
+"""Tests of the student edition (bookkit.solutions, bookkit.answers, bookkit.student).
 
 Fast unit tests build small synthetic notebooks and books. The output scan proves that no
 solution survives in the result of ``make student``: it collects distinctive strings from
@@ -26,7 +26,7 @@ import nbformat
 import pytest
 import yaml
 
-from bookkit import student
+from bookkit import answers, solutions, student
 from oscillators.teaching import check
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -159,7 +159,7 @@ class Fingerprints:
             if (root / name).exists():
                 allowed_text.append((root / name).read_text(encoding="utf-8"))
         for exercise, qs in check.QUESTIONS.items():
-            allowed_text += [_src(c) for c in student.question_cells(exercise, qs)]
+            allowed_text += [_src(c) for c in answers.question_cells(exercise, qs)]
         if (root / "_build" / "html").is_dir():
             names |= built_check_names(root / "_build" / "html")
             # executed outputs of the pages without solutions (e.g. a section's SymPy
@@ -325,9 +325,9 @@ def exercise_nb(label: str = "ex-5-3") -> dict:
 
 def test_find_solution_blocks_pairs_markers():
     cells = exercise_nb()["cells"]
-    assert student.find_solution_blocks(cells) == [(3, 8, "ex-5-3")]
+    assert solutions.find_solution_blocks(cells) == [(3, 8, "ex-5-3")]
     one = [md("```{solution-start} ex-5-1\n```\ntext\n```{solution-end}\n```")]
-    assert student.find_solution_blocks(one) == [(0, 0, "ex-5-1")]
+    assert solutions.find_solution_blocks(one) == [(0, 0, "ex-5-1")]
 
 
 @pytest.mark.parametrize("cells", [
@@ -338,8 +338,8 @@ def test_find_solution_blocks_pairs_markers():
     [md("```{solution-end}\n```\n```{solution-start} a\n```")],
 ])
 def test_unpaired_markers_raise(cells):
-    with pytest.raises(student.SolutionMarkerError):
-        student.find_solution_blocks(cells)
+    with pytest.raises(solutions.SolutionMarkerError):
+        solutions.find_solution_blocks(cells)
 
 
 def test_strip_solutions_removes_every_cell_between_markers_inclusive():
@@ -348,7 +348,7 @@ def test_strip_solutions_removes_every_cell_between_markers_inclusive():
         code("x = 'tagged'", tags=["remove-from-student"]),
         md("after"),
     ]
-    kept, places, removed = student.strip_solutions(cells)
+    kept, places, removed = solutions.strip_solutions(cells)
     assert [_src(c) for c in kept][-1] == "after"
     assert len(removed) == 6 + 2 and places == [(3, "ex-5-3")]
     text = "\n".join(_src(c) for c in kept)
@@ -369,7 +369,8 @@ def test_student_notebook_inserts_questions_where_the_solution_was():
         assert question["cell_type"] == "markdown" and q.text() in _src(question)
         assert answer["cell_type"] == "code" and _src(answer).startswith("answer = None")
         assert "student-answer" in answer["metadata"]["tags"]
-        assert checker["cell_type"] == "code" and q.call() in _src(checker)
+        assert checker["cell_type"] == "code"
+        assert _src(checker) == f"import oscillators as osc\n\nprint({q.call()})"
     ids = [c["id"] for c in cells]
     assert len(ids) == len(set(ids))
     nbformat.validate(nbformat.from_dict(nb))
@@ -379,7 +380,7 @@ def test_student_notebook_inserts_questions_where_the_solution_was():
 
 
 def test_inserted_cells_run_and_report_no_answer_then_correct():
-    cells = student.question_cells("5.3", check.QUESTIONS["5.3"][2:3])
+    cells = answers.question_cells("5.3", check.QUESTIONS["5.3"][2:3])
     answer_src, check_src = _src(cells[2]), _src(cells[3])
     ns: dict[str, Any] = {}
     buf = io.StringIO()
@@ -411,17 +412,17 @@ def test_sections_get_no_questions_and_keep_their_cells():
 
 
 def test_exercise_number():
-    assert student.exercise_number("ex-5-3") == "5.3"
-    assert student.exercise_number("", "exercise-5-11.ipynb") == "5.11"
-    assert student.exercise_number("sol-1", "5-1-conservative.ipynb") is None
+    assert answers.exercise_number("ex-5-3") == "5.3"
+    assert answers.exercise_number("", "exercise-5-11.ipynb") == "5.11"
+    assert answers.exercise_number("sol-1", "5-1-conservative.ipynb") is None
 
 
 def test_labels_and_dangling_references():
     cells = exercise_nb()["cells"]
-    assert {"fig-5-99", "secret-target", "ex-5-3"} <= student.labels_defined(cells)
+    assert {"fig-5-99", "secret-target", "ex-5-3"} <= solutions.labels_defined(cells)
     text = ("{numref}`fig-5-99`, {ref}`the note <secret-target>`, [here](#secret-target), "
             "{numref}`fig-5-3`, {doc}`intro`")
-    out = student.replace_dangling_references(text, {"fig-5-99", "secret-target"})
+    out = solutions.replace_dangling_references(text, {"fig-5-99", "secret-target"})
     assert out == ("textbook Fig. 5.99, the note, here, {numref}`fig-5-3`, {doc}`intro`")
 
 
@@ -515,8 +516,9 @@ def test_settings_change_parameters_and_are_pointed_out(tmp_path):
     nb = json.loads((repo / "_student" / "notebooks" / "exercises" /
                      "exercise-5-03.ipynb").read_text())
     text = "\n".join(_src(c) for c in nb["cells"])
-    assert "check.exercise_5_3_period(answer, eps=0.2, x0=0.8)" in text
-    assert "check.exercise_5_3_energy(answer, eps=0.2, x0=1.0)" in text
+    assert "print(osc.check.exercise_5_3_period(answer, eps=0.2, x0=0.8))" in text
+    assert "print(osc.check.exercise_5_3_energy(answer, eps=0.2, x0=1.0))" in text
+    assert "from oscillators import check" not in text
     assert "differ from the exercise statement" in text
     assert check.QUESTIONS["5.3"][2].params["eps"] == 0.1  # the registry is untouched
 
@@ -546,7 +548,7 @@ def test_unpaired_markers_stop_the_edition(tmp_path):
     nb = exercise_nb()
     nb["cells"] = nb["cells"][:-1]  # no solution-end
     (repo / "book" / "exercises" / "exercise-5-03.ipynb").write_text(json.dumps(nb))
-    with pytest.raises(student.SolutionMarkerError, match="exercise-5-03"):
+    with pytest.raises(solutions.SolutionMarkerError, match="exercise-5-03"):
         student.build_student_edition(repo, build=False)
 
 

@@ -8,11 +8,18 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from oscillators.core import check_symbols, finite
 from oscillators.core.formula import FormulaError, Grammar, exact_number, parse, to_expression
 
 x = sp.Symbol("x", real=True)
 a = sp.Symbol("a", positive=True)
 GRAMMAR = Grammar(names={"x": x, "a": a})
+#: the options a grammar for authored (textbook) formulas turns on
+AUTHORED = Grammar(names={"a": a}, new_name=sp.Symbol, new_function=sp.Function, tuples=True,
+                   symbolic_exponents=True, require_finite=False,
+                   functions={"Derivative": (sp.Derivative, None), "sin": (sp.sin, 1),
+                              "Rational": (sp.Rational, 2)},
+                   constants={"oo": sp.oo})
 
 
 @pytest.mark.parametrize(("text", "expected"), [
@@ -98,6 +105,8 @@ def test_never_evaluates_the_text(monkeypatch):
     monkeypatch.setattr(sp, "sympify", forbidden)
     monkeypatch.setattr(sp.parsing.sympy_parser, "parse_expr", forbidden)
     assert parse("3*a^2/8 + sin(x)", GRAMMAR) == 3 * a**2 / 8 + sp.sin(x)
+    assert parse("Derivative(x_1(a), a) + b", AUTHORED) == (
+        sp.Function("x_1")(a).diff(a) + sp.Symbol("b"))
 
 
 def test_new_names_become_what_the_grammar_says():
@@ -155,3 +164,53 @@ def test_to_expression_matches_symbols_by_name():
 def test_to_expression_refusals_name_the_parameter(value, match):
     with pytest.raises(ValueError, match=match):
         to_expression(value, {"x": x}, "g")
+
+
+# -- the options an authored grammar turns on ------------------------------------------------
+def test_authored_options_read_what_textbook_formulas_need():
+    t = sp.Symbol("t")
+    w = sp.Function("w")(t)
+    assert parse("Derivative(w(t), (t, 2)) + w(t)", AUTHORED) == w.diff(t, 2) + w
+    assert parse("Derivative(w(t), t, t)", AUTHORED) == w.diff(t, 2)
+    assert parse("a**b*b", AUTHORED) == a ** sp.Symbol("b") * sp.Symbol("b")
+    assert parse("Rational(3, 8)*a", AUTHORED) == 3 * a / 8
+    assert parse("1/oo", AUTHORED) == 0 and parse("oo", AUTHORED) == sp.oo
+
+
+@pytest.mark.parametrize("text", [
+    "__import__('os')", "_w(a)", "w(a=1)", "w()", "sin(a, 1)", "Rational(a, 2)", "a.b(1)",
+    "(a, 1)", "a**(10**6)", "9**9**9", "w(" * 50 + "a" + ")" * 50, "a(1)",
+])
+def test_authored_options_still_refuse_everything_else(text):
+    with pytest.raises(FormulaError):
+        parse(text, AUTHORED)
+
+
+def test_options_are_off_by_default():
+    t = sp.Symbol("t")
+    g = Grammar(names={"x": x, "t": t})
+    for text in ("w(x)", "x**t", "sin((x, 2))"):
+        with pytest.raises(FormulaError):
+            parse(text, g)
+
+
+def test_finite_and_check_symbols():
+    assert finite(x / 2) == x / 2
+    for bad in (sp.zoo, sp.oo * x, sp.nan, sp.Eq(x, 1)):
+        with pytest.raises(FormulaError):
+            finite(bad)
+    plain = sp.Symbol("x")
+    assert check_symbols(plain**2, ("x",), "y") is not None
+    with pytest.raises(ValueError, match="y may depend on the symbol x only, but contains v"):
+        check_symbols(plain * sp.Symbol("v"), ("x",), "y")
+    with pytest.raises(ValueError, match="y must be a scalar expression"):
+        check_symbols(sp.Eq(plain, 1), ("x",), "y")
+
+
+def test_to_expression_with_new_names():
+    positive = lambda name: sp.Symbol(name, positive=True)  # noqa: E731
+    mu = sp.Symbol("mu", positive=True)
+    assert to_expression("mu*x", {"x": x}, "f", new_name=positive) == mu * x
+    assert to_expression(sp.Symbol("mu") * sp.Symbol("x"), {"x": x}, "f",
+                         new_name=positive) == mu * x
+    assert to_expression("mu*x", {"x": x}, "f", new_name=lambda name: sp.Integer(2)) == 2 * x

@@ -76,8 +76,8 @@ def test_damped_pendulum_figure_refuses_bad_input():
         osc.figures.draw_damped_pendulum(0.1, xlim=(2.0, 1.0))
     with pytest.raises(ValueError, match="n_starts"):
         osc.figures.draw_damped_pendulum(0.1, n_starts=0)
-    with pytest.raises(ValueError, match="axes"):
-        osc.figures.draw_damped_pendulum(0.1, axes=[plt.subplots()[1]])
+    with pytest.raises(ValueError, match="ax must be"):
+        osc.figures.draw_damped_pendulum(0.1, ax=[plt.subplots()[1]])
 
 
 # -- Figs. 5.9, 5.10 ------------------------------------------------------------------------------
@@ -113,6 +113,29 @@ def test_coulomb_diagrams_refuse_bad_input():
         osc.figures.draw_coulomb_energy(turbulent_turning_points(-1.0, 1.0))
     with pytest.raises(ValueError, match="swing"):
         osc.figures.draw_coulomb_phase(coulomb_turning_points(0.1, 0.5))
+
+
+def test_draw_coulomb_marks_the_simulated_rest():
+    fig = osc.figures.draw_coulomb(0.5, -3.3)
+    _, phase = fig.axes
+    assert "3 half vibrations" in fig.get_suptitle()
+    # the simulation dots end at the rest position 0.3 = -(-3.3 + 3 * 2 * 0.5)
+    dots = next(ln for ln in phase.lines if ln.get_label() == "simulation")
+    assert dots.get_xdata()[-1] == pytest.approx(0.3, abs=1e-8)
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: osc.figures.draw_coulomb(0.0, -3.0), "c0"),
+    (lambda: osc.figures.draw_coulomb(0.5, 0.4), "sticky"),
+    (lambda: osc.figures.draw_turbulent(-1.0, -3.0), "alpha"),
+    (lambda: osc.figures.draw_turbulent(1.0, 0.0), "x0"),
+    (lambda: osc.figures.draw_turbulent(1.0, 3.5, "pendulum"), "x0"),
+    (lambda: osc.figures.draw_turbulent(1.0, -3.0, "cubic"), "potential"),
+    (lambda: osc.figures.draw_turbulent(1.0, -3.0, n=0), "n"),
+])
+def test_coulomb_and_turbulent_drawings_refuse_bad_input(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
 
 
 # -- Figs. 5.11, 5.27 -----------------------------------------------------------------------------
@@ -159,6 +182,15 @@ def test_staircase_refuses_sequences_without_closed_forms():
                                                  ylim=(1.0, 0.0))
     with pytest.raises(ValueError, match="xmax"):
         osc.figures.draw_turning_point_staircase(turbulent_turning_points(-1.0, 1.0), xmax=0.0)
+
+
+def test_draw_turbulent_compares_construction_and_simulation():
+    fig = osc.figures.draw_turbulent(1.0, -3.0, "linear", n=4)
+    _, motion = fig.axes
+    sim, marks = motion.lines[:2]
+    t, x = np.asarray(sim.get_xdata()), np.asarray(sim.get_ydata())
+    for tt, xx in zip(marks.get_xdata(), marks.get_ydata(), strict=True):
+        assert np.interp(tt, t, x) == pytest.approx(xx, abs=1e-3)
 
 
 # -- Fig. 5.26 ------------------------------------------------------------------------------------

@@ -127,3 +127,11 @@ def test_bad_input() -> None:
         osc.figures.level_curve(s, float("inf"), (-1, 1))
     with pytest.raises(ValueError, match="xlim"):
         osc.figures.level_curve(s, 1.0, (1,))
+
+
+def test_draw_hoop_has_the_two_panels():
+    fig = osc.figures.draw_hoop(2.0)
+    assert len(fig.axes) == 2
+    plt.close(fig)
+    with pytest.raises(ValueError):
+        osc.figures.draw_hoop(float("nan"))

@@ -8,14 +8,18 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from oscillators.figures import sketches
+from oscillators.figures import friction_sketches, sketches
+
+SKETCHES = [getattr(m, n) for m in (sketches, friction_sketches) for n in m.__all__
+            if n.startswith("draw_")]
 
 
-@pytest.mark.parametrize("name", [n for n in sketches.__all__ if n.startswith("draw_")])
-def test_each_sketch_draws_something(name):
-    fig = getattr(sketches, name)()
+@pytest.mark.parametrize("draw", SKETCHES, ids=lambda f: f.__name__)
+def test_each_sketch_draws_something(draw):
+    fig = draw()
     ax = fig.axes[0]
     assert ax.lines or ax.patches
+    assert not ax.axison and ax.get_aspect() == 1.0
     plt.close(fig)
 
 
@@ -41,7 +45,7 @@ def test_bad_arguments():
     with pytest.raises(ValueError, match="x_range"):
         sketches.draw_point_on_curve(x_range=(1.0, -1.0))
     with pytest.raises(ValueError, match="angle"):
-        sketches.draw_froude_pendulum(angle=3.0)
+        friction_sketches.draw_froude_pendulum(angle=3.0)
     with pytest.raises(ValueError, match="theta"):
         sketches.draw_rotating_hoop(theta=float("nan"))
     plt.close("all")

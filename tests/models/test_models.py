@@ -239,6 +239,9 @@ BAD = [
     (lambda f, g: osc.lienard_system(f, g, stiffness=0.5), (X, X), "stiffness"),
     (osc.weakly_nonlinear, (X * sp.Symbol("z"), 0.1), "f"),
     (osc.weakly_nonlinear, ("v", 0.1), "f"),
+    (osc.weakly_nonlinear, (sp.Eq(X, 1), 0.1), "f"),
+    (osc.lienard_system, (True, X), "f"),
+    (osc.turbulent, (0.1, X * V), "potential"),
     (osc.weakly_nonlinear, (V, float("nan")), "eps"),
 ]
 
@@ -268,3 +271,10 @@ def test_weakly_nonlinear_with_abs_and_plain_symbols():
     assert float(dfdx) == pytest.approx(-1.0 + 0.5 * 1.0)  # d|x|/dx = -1 at x = -2
     assert float(dfdv) == pytest.approx(0.5 * (1 - 2.0))
     assert s.f_expr.free_symbols == {x, v}  # the caller's symbols are kept
+
+
+def test_numbers_as_forces_stay_sympy_numbers():
+    s = osc.lienard_system(0.5, 2)
+    assert s.equation == r"\ddot x + \left(0.5\right)\dot x + 2 = 0"
+    assert float(s.accel(1.0, 1.0)) == pytest.approx(-2.5)
+    assert osc.weakly_nonlinear(0.25, 0.1).f_expr == sp.Float(0.25)

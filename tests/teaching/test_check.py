@@ -530,7 +530,7 @@ def test_registry_covers_every_exercise():
             call = q.call()
             tree = compile(call, "<call>", "eval", flags=0x400)  # PyCF_ONLY_AST
             assert isinstance(tree.body, __import__("ast").Call)
-            assert call.startswith(f"check.{q.checker}(answer")
+            assert call.startswith(f"osc.check.{q.checker}(answer")
 
 
 def test_registry_questions_accept_their_right_answers():

@@ -43,14 +43,6 @@ def test_duffing_explorer_survives_parameters_without_a_periodic_orbit(calls):
     assert calls[-1][:2] == (-0.9, 1.0)
 
 
-def test_drawing_has_both_panels_and_refuses_bad_input():
-    fig = osc.figures.draw_duffing_comparison(0.5, 1.0, order=2, t_end=20.0)
-    assert len(fig.axes) == 2
-    plt.close(fig)
-    with pytest.raises(ValueError):
-        osc.figures.draw_duffing_comparison(0.5, -1.0)
-
-
 @pytest.mark.parametrize("omega", [0.5, 1.5, 2.0, 3.0])
 def test_hoop_levels_include_the_separatrices_of_the_closed_form(omega):
     # U(theta) = -cos(theta) + omega^2/4 cos(2 theta): saddle at pi, and at 0 when omega > 1
@@ -73,11 +65,3 @@ def test_hoop_explorer_redraws_on_the_slider(monkeypatch):
     slider.value = 0.5
     assert seen == [2.0, 0.5]
     plt.close("all")
-
-
-def test_draw_hoop_has_the_two_panels():
-    fig = osc.figures.draw_hoop(2.0)
-    assert len(fig.axes) == 2
-    plt.close(fig)
-    with pytest.raises(ValueError):
-        osc.figures.draw_hoop(float("nan"))

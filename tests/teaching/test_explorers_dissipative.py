@@ -1,12 +1,12 @@
-"""Explorers of Section 5.2 driven headlessly: moving a slider redraws with the new values;
-the drawing functions produce their panels and refuse bad input."""
+"""Explorers of Section 5.2 driven headlessly: moving a slider redraws with the new values.
+
+The drawing functions themselves are tested in tests/figures."""
 
 import matplotlib
 
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
-import numpy as np
 import pytest
 
 import oscillators as osc
@@ -64,35 +64,3 @@ def test_turbulent_explorer_redraws_on_each_control(calls):
     s_x0.value = 1.5
     d_pot.value = "pendulum"
     assert calls[-1] == ("turbulent", (2.0, 1.5, "pendulum"))
-
-
-def test_draw_coulomb_marks_the_simulated_rest():
-    fig = osc.figures.draw_coulomb(0.5, -3.3)
-    _, phase = fig.axes
-    assert "3 half vibrations" in fig.get_suptitle()
-    # the simulation dots end at the rest position 0.3 = -(-3.3 + 3 * 2 * 0.5)
-    dots = next(ln for ln in phase.lines if ln.get_label() == "simulation")
-    assert dots.get_xdata()[-1] == pytest.approx(0.3, abs=1e-8)
-
-
-def test_draw_turbulent_compares_construction_and_simulation():
-    fig = osc.figures.draw_turbulent(1.0, -3.0, "linear", n=4)
-    _, motion = fig.axes
-    sim, marks = motion.lines[:2]
-    t, x = np.asarray(sim.get_xdata()), np.asarray(sim.get_ydata())
-    for tt, xx in zip(marks.get_xdata(), marks.get_ydata(), strict=True):
-        assert np.interp(tt, t, x) == pytest.approx(xx, abs=1e-3)
-
-
-@pytest.mark.parametrize("call, match", [
-    (lambda: osc.figures.draw_coulomb(0.0, -3.0), "c0"),
-    (lambda: osc.figures.draw_coulomb(0.5, 0.4), "sticky"),
-    (lambda: osc.figures.draw_turbulent(-1.0, -3.0), "alpha"),
-    (lambda: osc.figures.draw_turbulent(1.0, 0.0), "x0"),
-    (lambda: osc.figures.draw_turbulent(1.0, 3.5, "pendulum"), "x0"),
-    (lambda: osc.figures.draw_turbulent(1.0, -3.0, "cubic"), "potential"),
-    (lambda: osc.figures.draw_turbulent(1.0, -3.0, n=0), "n"),
-])
-def test_drawings_refuse_bad_input(call, match):
-    with pytest.raises(ValueError, match=match):
-        call()

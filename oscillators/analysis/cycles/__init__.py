@@ -46,11 +46,11 @@ Examples
 (6.663287, 2.00862, True)
 """
 
-# The code lives in one private submodule per idea: _results (the result classes and
-# NoCycleError), _structure (odd symmetry and Liénard form of accel), _coords (phase and
-# Liénard coordinates), _flow (one evaluation of the return map), _setup (validation and
-# the choice of method), _newton (the iteration on P(a) = a), _assemble (the dense orbit
-# and the LimitCycle) and _api (the public functions). The public names are re-exported.
+# One module per idea: results (the result classes and NoCycleError), structure (damping,
+# odd symmetry and Liénard form of accel), coordinates (phase and Liénard coordinates), flow
+# (one evaluation of the return map), options (validation and the automatic choices),
+# newton (the iteration on P(a) = a), orbit (the dense orbit and the LimitCycle) and finder
+# (the public functions). Only finder's functions and results' classes are re-exported.
 from __future__ import annotations
 
 from oscillators.analysis.cycles.finder import limit_cycle, limit_cycles, return_map

@@ -9,7 +9,7 @@ from numpy.polynomial import Polynomial
 
 from oscillators.core.system import System
 
-__all__ = []
+__all__ = ["LienardCoordinates", "PhaseCoordinates"]
 
 Array = np.ndarray
 
@@ -27,11 +27,20 @@ def _horner(coef: tuple[float, ...]) -> Callable[[float], float]:
     return p
 
 
-class _Coords:
-    """The oscillator plus the divergence integral ``q`` in one set of coordinates.
+class PhaseCoordinates:
+    """The oscillator plus the divergence integral ``q`` in the phase plane ``(x, v)``.
 
-    The state is ``z = (x, v, q)`` (phase) or ``z = (x, w, q)`` with ``w = v + F(x)``
-    (Liénard). ``q' = div f`` in both, since the change of coordinates has determinant 1.
+    The state is ``z = (x, v, q)`` with ``q' = div f = d accel / dv``; ``rhs`` and ``jac``
+    are what the integrators call (the analytic ``system.jac`` when there is one, else
+    central differences). :class:`LienardCoordinates` has the same interface.
+
+    Examples
+    --------
+    >>> import numpy as np, oscillators as osc
+    >>> pc = PhaseCoordinates(osc.van_der_pol(1.0))
+    >>> z = pc.to_z(0.0, 0.5)
+    >>> [float(r) for r in pc.rhs(0.0, z)]         # x' = v, v' = accel, q' = -mu (x^2 - 1)
+    [0.5, 0.5, 1.0]
     """
 
     name = "phase"
@@ -66,6 +75,7 @@ class _Coords:
         self.rhs, self.jac = rhs, jac
 
     def to_z(self, x: float, v: float) -> Array:
+        """The state ``z`` at ``(x, v)`` with the divergence integral ``q = 0``."""
         return np.array([x, v, 0.0])
 
     def v_of(self, z: Array) -> Array:
@@ -77,8 +87,25 @@ class _Coords:
         return lambda z: z.item(1)
 
 
-class _LienardCoords(_Coords):
-    """Liénard coordinates ``(x, w = v + F(x))``: ``x' = w - F(x)``, ``w' = -g(x)``."""
+class LienardCoordinates(PhaseCoordinates):
+    """Liénard coordinates ``(x, w = v + F(x))``: ``x' = w - F(x)``, ``w' = -g(x)``.
+
+    For ``accel = -f(x) v - g(x)`` with ``F' = f``, ``F(0) = 0`` (see
+    :func:`~oscillators.analysis.cycles.structure.lienard_form`). The state is
+    ``z = (x, w, q)``; ``q' = div f = -f(x)`` as in phase coordinates, since the change of
+    coordinates has determinant 1. The fast jumps of a relaxation oscillation are
+    horizontal here, which is why stiff systems are integrated in these coordinates.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis.cycles.structure import lienard_form
+    >>> s = osc.van_der_pol(1.0)
+    >>> lc = LienardCoordinates(s, *lienard_form(s))
+    >>> z = lc.to_z(2.0, 0.0)                          # w = F(2) = 8/3 - 2
+    >>> round(float(z[1]), 12), round(float(lc.v_of(z)), 12)
+    (0.666666666667, 0.0)
+    """
 
     name = "lienard"
 

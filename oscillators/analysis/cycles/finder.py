@@ -6,16 +6,21 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from oscillators.analysis.cycles.flow import _lower_bound, _NoReturn
-from oscillators.analysis.cycles.newton import _newton
-from oscillators.analysis.cycles.orbit import _build_cycle
+from oscillators.analysis.cycles.flow import NoReturnError
+from oscillators.analysis.cycles.newton import newton_cycle
+from oscillators.analysis.cycles.options import (
+    prepare_flow,
+    require_iteration,
+    require_section_point,
+)
+from oscillators.analysis.cycles.orbit import build_limit_cycle
 from oscillators.analysis.cycles.results import CycleScan, LimitCycle, NoCycleError, ReturnMap
-from oscillators.analysis.cycles.setup import _common, _require_a, _require_iteration
-from oscillators.analysis.cycles.structure import _is_odd
+from oscillators.analysis.cycles.structure import is_odd_symmetric
 from oscillators.core import validate as val
 from oscillators.core.system import System
 
-__all__ = []
+__all__ = ["limit_cycle", "limit_cycles", "return_map"]
+
 
 def return_map(
     system: System,
@@ -60,18 +65,22 @@ def return_map(
     >>> r.displacement > 0, round(r.time, 2)
     (True, 6.27)
     """
-    flow, _, t_max = _common(system, section, center, rtol, atol, method, coordinates, False,
-                             max_time, abs(float(a)) if np.isfinite(a) else 1.0)
-    a = _require_a("a", a, flow)
+    flow, _, t_max = prepare_flow(
+        system, section=section, center=center, rtol=rtol, atol=atol, method=method,
+        coordinates=coordinates, symmetric=False, max_time=max_time,
+        scale=abs(float(a)) if np.isfinite(a) else 1.0,
+    )
+    a = require_section_point("a", a, flow)
     if not isinstance(half, bool):
         raise ValueError(f"half must be True or False, got {half!r}")
-    if half and not _is_odd(system, flow.center):
+    if half and not is_odd_symmetric(system, flow.center):
         raise ValueError("half=True needs an odd-symmetric system: accel(-x, -v) = -accel(x, v)")
     try:
         arc = flow.run(a, half, t_max)
-    except _NoReturn as exc:
+    except NoReturnError as exc:
         raise NoCycleError(str(exc)) from None
-    return ReturnMap(arc.a, arc.value, arc.derivative, arc.time, arc.q, half)
+    return ReturnMap(a=arc.a, value=arc.value, derivative=arc.derivative, time=arc.time,
+                     log_jacobian=arc.log_jacobian, half=half)
 
 
 def limit_cycle(
@@ -100,8 +109,9 @@ def limit_cycle(
     Parameters
     ----------
     system : System
-        A smooth, non-conservative oscillator. Parameters named ``mu`` or ``eps`` must be
-        > 0 (self-excitation).
+        A smooth, non-conservative oscillator whose ``accel`` depends on ``v`` (an undamped
+        ``x'' = -g(x)`` has families of closed orbits, no isolated cycle; this is read off
+        ``accel``, whatever the parameters are called).
     guess : float, optional
         Start of the iteration on the section (a turning point ``x`` for ``"v=0"``, an
         upward velocity for ``"x=0"``). Default ``center + 2`` (the van der Pol amplitude
@@ -144,8 +154,8 @@ def limit_cycle(
     NoCycleError
         When there is no isolated periodic orbit to converge to from ``guess``.
     ValueError
-        For bad input (non-finite or out-of-range values, a conservative or non-smooth
-        system, ``mu <= 0``).
+        For bad input (non-finite or out-of-range values, a conservative, undamped or
+        non-smooth system).
 
     Examples
     --------
@@ -156,14 +166,17 @@ def limit_cycle(
     >>> round(lc.log_multiplier / 1000.0**2, 3)             # about -(3/2 + 2 ln 2)
     -2.887
     """
-    flow, half, t_max = _common(system, section, center, rtol, atol, method, coordinates,
-                                symmetric, max_time, 2.0 if guess is None else 1.0)
+    flow, half, t_max = prepare_flow(
+        system, section=section, center=center, rtol=rtol, atol=atol, method=method,
+        coordinates=coordinates, symmetric=symmetric, max_time=max_time,
+        scale=2.0 if guess is None else 1.0,
+    )
     if guess is None:
-        guess = _lower_bound(flow) + 2.0
-    a0 = _require_a("guess", guess, flow)
-    xtol, max_iter, n_points = _require_iteration(xtol, max_iter, n_points)
-    arc, res, it, msg = _newton(flow, a0, half, t_max, xtol, max_iter)
-    return _build_cycle(flow, arc, res, it, msg, n_points)
+        guess = flow.lower_bound + 2.0
+    a0 = require_section_point("guess", guess, flow)
+    xtol, max_iter, n_points = require_iteration(xtol, max_iter, n_points)
+    arc, res, it, msg = newton_cycle(flow, a0, half, t_max, xtol, max_iter)
+    return build_limit_cycle(flow, arc, res, it, msg, n_points)
 
 
 def limit_cycles(
@@ -219,19 +232,23 @@ def limit_cycles(
         a_min, a_max = (float(v) for v in a_range)
     except (TypeError, ValueError):
         raise ValueError(f"a_range must be a pair (a_min, a_max), got {a_range!r}") from None
-    flow, half, t_max = _common(system, section, center, rtol, atol, method, coordinates,
-                                symmetric, max_time, abs(a_max) if np.isfinite(a_max) else 1.0)
-    a_min, a_max = _require_a("a_range[0]", a_min, flow), _require_a("a_range[1]", a_max, flow)
+    flow, half, t_max = prepare_flow(
+        system, section=section, center=center, rtol=rtol, atol=atol, method=method,
+        coordinates=coordinates, symmetric=symmetric, max_time=max_time,
+        scale=abs(a_max) if np.isfinite(a_max) else 1.0,
+    )
+    a_min = require_section_point("a_range[0]", a_min, flow)
+    a_max = require_section_point("a_range[1]", a_max, flow)
     if a_max <= a_min:
         raise ValueError(f"a_range must have a_min < a_max, got {a_range!r}")
     n = val.integer("n", n, 2)
-    xtol, max_iter, n_points = _require_iteration(xtol, max_iter, n_points)
+    xtol, max_iter, n_points = require_iteration(xtol, max_iter, n_points)
     grid = np.linspace(a_min, a_max, n)
     disp = np.full(n, np.nan)
     for k, a in enumerate(grid):
         try:
             disp[k] = flow.run(float(a), half, t_max).value - a
-        except _NoReturn:
+        except NoReturnError:
             pass
     cycles: list[LimitCycle] = []
     for k in range(n - 1):
@@ -242,6 +259,6 @@ def limit_cycles(
             continue  # already bracketed by the previous interval
         a0 = grid[k] - g0 * (grid[k + 1] - grid[k]) / (g1 - g0) if g1 != g0 else grid[k]
         bracket = (float(grid[k]), float(g0), float(grid[k + 1]), float(g1))
-        arc, res, it, msg = _newton(flow, float(a0), half, t_max, xtol, max_iter, bracket)
-        cycles.append(_build_cycle(flow, arc, res, it, msg, n_points))
+        arc, res, it, msg = newton_cycle(flow, float(a0), half, t_max, xtol, max_iter, bracket)
+        cycles.append(build_limit_cycle(flow, arc, res, it, msg, n_points))
     return CycleScan(cycles=cycles, a=grid, displacement=disp, half=half)

@@ -9,21 +9,112 @@ from typing import Any
 import numpy as np
 from numpy.polynomial import Polynomial
 
-from oscillators.analysis.cycles.coordinates import _Coords, _LienardCoords
+from oscillators.analysis.cycles.coordinates import LienardCoordinates, PhaseCoordinates
+from oscillators.analysis.cycles.results import ReturnMap
 from oscillators.core.crossing import IntegrationStopped, integrate_to_crossing
 from oscillators.core.system import System
 
-__all__ = []
+__all__ = ["NoReturnError", "SectionArc", "SectionFlow"]
 
 Array = np.ndarray
 
 
+class NoReturnError(Exception):
+    """The orbit from a section point did not come back to the section.
+
+    Raised by :meth:`SectionFlow.run`; the public functions turn it into
+    :class:`~oscillators.analysis.cycles.results.NoCycleError` (or, in a scan, into a gap).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis.cycles.options import prepare_flow
+    >>> flow, _, _ = prepare_flow(osc.linear_damped(2.0))
+    >>> try:
+    ...     flow.run(1.0, half=False, t_max=20.0)
+    ... except NoReturnError as exc:
+    ...     print(exc)
+    the orbit from a = 1 did not return to the section within t = 20 (it may tend to an equilibrium)
+    """
+
+
 @dataclass
-class _Flow:
-    """What an evaluation of the return map needs: system, section, integrator, coordinates."""
+class SectionArc(ReturnMap):
+    """One evaluation of the return map with the integrated arc it came from.
+
+    The arc runs from the section point ``a`` to the next (half-)return.
+
+    Attributes
+    ----------
+    a, value, derivative, time, log_jacobian, half
+        As in :class:`~oscillators.analysis.cycles.results.ReturnMap`.
+    pieces : list
+        The integrated stages (one for a half turn, two for a full turn), each with the
+        solver's steps ``t``, ``y`` and, when asked for, dense output ``sol``.
+    end : tuple of float
+        The state ``(x, v)`` where the arc ends on the section.
+    nfev : int
+        Number of evaluations of the right-hand side.
+    coords : PhaseCoordinates or LienardCoordinates
+        The coordinates the arc was integrated in.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis.cycles.options import prepare_flow
+    >>> flow, _, _ = prepare_flow(osc.van_der_pol(1.0))
+    >>> arc = flow.run(2.0, half=True, t_max=None)   # to the left turning point, mirrored
+    >>> round(arc.value, 4), round(arc.time, 4), len(arc.pieces), arc.coords.name
+    (2.0084, 3.3203, 1, 'phase')
+    """
+
+    pieces: list[Any]
+    end: tuple[float, float]
+    nfev: int
+    coords: PhaseCoordinates
+
+
+@dataclass
+class SectionFlow:
+    """What an evaluation of the return map needs: system, section, integrator, coordinates.
+
+    Built by :func:`~oscillators.analysis.cycles.options.prepare_flow`, which validates the
+    options and makes the automatic choices.
+
+    Attributes
+    ----------
+    system : System
+        The oscillator.
+    coordinates : {"phase", "lienard"}
+        The preferred coordinates (``"lienard"`` needs ``lienard``).
+    method : str
+        The integrator.
+    rtol, atol : float
+        Its tolerances (LSODA runs ten times tighter).
+    center : float
+        The equilibrium the orbits turn around.
+    section : {"v=0", "x=0"}
+        The Poincaré section.
+    escape : float
+        An orbit with ``|x - center| + |v|`` beyond this has escaped.
+    lienard : (Polynomial, Polynomial or None), optional
+        ``(f, g)`` of the Liénard form ``accel = -f(x) v - g(x)``.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> flow = SectionFlow(system=osc.van_der_pol(1.0), coordinates="phase",
+    ...                    method="DOP853", rtol=1e-10, atol=1e-12, center=0.0,
+    ...                    section="v=0", escape=1e6)
+    >>> flow.point(2.5), flow.lower_bound
+    ((2.5, 0.0), 0.0)
+    >>> arc = flow.run(2.5, half=False, t_max=None)   # amplitudes shrink outside the cycle
+    >>> arc.value < 2.5
+    True
+    """
 
     system: System
-    coords: str
+    coordinates: str
     method: str
     rtol: float
     atol: float
@@ -31,15 +122,20 @@ class _Flow:
     section: str
     escape: float
     lienard: tuple[Polynomial, Polynomial | None] | None = None
-    phase: _Coords = field(init=False)
-    lien: _LienardCoords | None = field(init=False, default=None)
+    phase: PhaseCoordinates = field(init=False)
+    lien: LienardCoordinates | None = field(init=False, default=None)
 
     def __post_init__(self) -> None:
-        self.phase = _Coords(self.system)
-        if self.coords == "lienard" and self.lienard is not None:
-            self.lien = _LienardCoords(self.system, *self.lienard)
+        self.phase = PhaseCoordinates(self.system)
+        if self.coordinates == "lienard" and self.lienard is not None:
+            self.lien = LienardCoordinates(self.system, *self.lienard)
 
-    def coords_for(self, a: float) -> _Coords:
+    @property
+    def lower_bound(self) -> float:
+        """Section points must exceed this: ``center`` (``"v=0"``) or 0 (``"x=0"``)."""
+        return self.center if self.section == "v=0" else 0.0
+
+    def coords_for(self, a: float) -> PhaseCoordinates:
         """Liénard coordinates where preferred and accurate from this start, else phase."""
         if self.lien is None:
             return self.phase
@@ -54,15 +150,17 @@ class _Flow:
         return float(v)
 
     def point(self, a: float) -> tuple[float, float]:
+        """The state ``(x, v)`` of the section point ``a``."""
         return (a, 0.0) if self.section == "v=0" else (self.center, a)
 
     def param(self, x: float, v: float, half: bool) -> float:
+        """The section parameter of the point ``(x, v)`` (mirrored for a half turn)."""
         if self.section == "v=0":
             return 2 * self.center - x if half else x
         return -v if half else v
 
     # integration
-    def run(self, a: float, half: bool, t_max: float | None, dense: bool = False) -> _Arc:
+    def run(self, a: float, half: bool, t_max: float | None, dense: bool = False) -> SectionArc:
         """Integrate from the section point ``a`` to the next (half-)return.
 
         ``t_max`` bounds each stage; None scales with the amplitude (the slow branches of a
@@ -116,7 +214,7 @@ class _Flow:
                     self.method, cs.rhs, t0, z0, t0 + t_max, section=sec, direction=d,
                     rtol=rtol, atol=atol, jac=cs.jac, escaped=esc, dense=dense)
             except IntegrationStopped as exc:
-                raise _NoReturn({
+                raise NoReturnError({
                     "failed": str(exc),
                     "escaped": f"the orbit from a = {a:.6g} escaped (|x| + |v| > {big:.3g})",
                     "time": f"the orbit from a = {a:.6g} did not return to the section within "
@@ -135,29 +233,9 @@ class _Flow:
         sign = -1.0 if half else 1.0
         phi0, phi1 = self.transversal(x0, v0), self.transversal(x1, v1)
         if phi0 == 0.0 or phi1 == 0.0:
-            raise _NoReturn(f"the orbit from a = {a:.6g} touches the section tangentially")
+            raise NoReturnError(f"the orbit from a = {a:.6g} touches the section tangentially")
         log_ratio = q + math.log(abs(phi0)) - math.log(abs(phi1))
         deriv = sign * math.copysign(1.0, phi0 * phi1) * math.exp(min(log_ratio, 700.0))
-        return _Arc(a, value, deriv, t0, q, half, pieces, (x1, v1), nfev, cs)
+        return SectionArc(a=a, value=value, derivative=deriv, time=t0, log_jacobian=q, half=half,
+                          pieces=pieces, end=(x1, v1), nfev=nfev, coords=cs)
 
-
-class _NoReturn(Exception):
-    """The orbit did not come back to the section."""
-
-
-@dataclass
-class _Arc:
-    a: float
-    value: float
-    derivative: float
-    time: float
-    q: float
-    half: bool
-    pieces: list[Any]
-    end: tuple[float, float]
-    nfev: int
-    coords: _Coords
-
-
-def _lower_bound(flow: _Flow) -> float:
-    return flow.center if flow.section == "v=0" else 0.0

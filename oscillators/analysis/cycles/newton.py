@@ -4,34 +4,59 @@ from __future__ import annotations
 
 import math
 
-from oscillators.analysis.cycles.flow import _Arc, _Flow, _lower_bound, _NoReturn
+from oscillators.analysis.cycles.flow import NoReturnError, SectionArc, SectionFlow
 from oscillators.analysis.cycles.results import NoCycleError
 
-__all__ = []
+__all__ = ["newton_cycle"]
 
-def _newton(
-    flow: _Flow,
+
+def newton_cycle(
+    flow: SectionFlow,
     a0: float,
     half: bool,
     t_max: float | None,
     xtol: float,
     max_iter: int,
     bracket: tuple[float, float, float, float] | None = None,
-) -> tuple[_Arc, float, int, str]:
+) -> tuple[SectionArc, float, int, str]:
     """Solve ``P(a) = a`` by Newton steps: deflated and capped, or kept inside a bracket.
 
     ``bracket = (a_lo, g_lo, a_hi, g_hi)`` with ``g = P(a) - a`` of opposite signs.
     The evaluations after the first keep their dense output, so the last one is the
-    reported orbit (see :func:`_finish`).
+    reported orbit. Raises :class:`NoCycleError` when the iteration does not converge to
+    an isolated periodic orbit.
+
+    Returns
+    -------
+    arc : SectionArc
+        The last evaluation, with dense output: the orbit of the cycle.
+    residual : float
+        ``|P(a) - a|`` there.
+    iterations : int
+        Number of map evaluations.
+    message : str
+        How the cycle was found (map, section, integrator, coordinates, start) and how
+        accurate its section point is.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis.cycles.options import prepare_flow
+    >>> flow, half, t_max = prepare_flow(osc.van_der_pol(1.0))
+    >>> arc, residual, iterations, message = newton_cycle(flow, 2.0, half, t_max, 1e-12, 50)
+    >>> round(2 * arc.time, 6), residual < 1e-9
+    (6.663287, True)
+    >>> message.split(":")[0]
+    "Newton iteration on the half-turn map of section 'v=0' (DOP853, phase coordinates) from a = 2"
     """
-    lo = _lower_bound(flow)
+    lo = flow.lower_bound
     small = 1e-7 * max(1.0, abs(a0 - lo))
-    a, good, step = a0, None, 0.0
-    prev: _Arc | None = None
+    a, good, step, scan = a0, None, 0.0, bracket
+    prev: SectionArc | None = None
     for it in range(1, max_iter + 1):
         try:  # the first evaluation is rarely the last: it skips the dense output
             arc = flow.run(a, half, t_max, dense=it > 1)
-        except _NoReturn as exc:
+        except NoReturnError as exc:
             if good is None or bracket is not None:
                 raise NoCycleError(f"no limit cycle near a = {a0:.6g}: {exc}") from None
             a = good + 0.5 * (a - good)  # back off towards the last point that returned
@@ -77,7 +102,10 @@ def _newton(
                     f"(the orbits spiral inwards)"
                 )
         if done:
-            return _finish(flow, arc, prev, step, tol, it, half, t_max)
+            arc, it = _finish(flow, arc, prev, step, it, half, t_max)
+            residual = abs(arc.value - arc.a)
+            message = _message(flow, arc, a0, scan, it, step, tol, residual)
+            return arc, residual, it, message
         prev = arc
     raise NoCycleError(
         f"no limit cycle near a = {a0:.6g}: not converged after {max_iter} map evaluations "
@@ -86,9 +114,9 @@ def _newton(
 
 
 def _finish(
-    flow: _Flow, arc: _Arc, prev: _Arc | None, step: float, tol: float, it: int, half: bool,
-    t_max: float | None,
-) -> tuple[_Arc, float, int, str]:
+    flow: SectionFlow, arc: SectionArc, prev: SectionArc | None, step: float, it: int,
+    half: bool, t_max: float | None,
+) -> tuple[SectionArc, int]:
     """The converged orbit, re-evaluated at ``a + step`` when that step still matters.
 
     The reported period belongs to the last starting point ``a``; its error is about
@@ -96,7 +124,7 @@ def _finish(
     branches of a relaxation cycle). One more evaluation is made when that error, or the
     step itself, exceeds the tolerance, or when the last evaluation kept no dense output.
     """
-    scale = max(1.0, abs(arc.a - _lower_bound(flow)))
+    scale = max(1.0, abs(arc.a - flow.lower_bound))
     slope = 0.0
     if prev is not None and prev.a != arc.a:
         slope = (arc.time - prev.time) / (arc.a - prev.a)
@@ -105,8 +133,21 @@ def _finish(
         try:
             arc = flow.run(arc.a + step, half, t_max, dense=True)
             it += 1
-        except _NoReturn:  # pragma: no cover - a point this close to the cycle returns
+        except NoReturnError:  # pragma: no cover - a point this close to the cycle returns
             arc = flow.run(arc.a, half, t_max, dense=True)
-    residual = abs(arc.value - arc.a)
-    return arc, residual, it, (f"converged after {it} map evaluations (last Newton step "
-                               f"{abs(step):.1e}; section point good to about {tol:.0e})")
+    return arc, it
+
+
+def _message(
+    flow: SectionFlow, arc: SectionArc, a0: float, bracket: tuple[float, ...] | None, it: int,
+    step: float, tol: float, residual: float,
+) -> str:
+    """How the cycle was found and how accurate it is, in one sentence."""
+    kind = "half-turn" if arc.half else "return"
+    coords = "Liénard" if arc.coords.name == "lienard" else "phase"
+    start = (f"inside the scan bracket [{bracket[0]:.6g}, {bracket[2]:.6g}]" if bracket
+             else f"from a = {a0:.6g}")
+    return (f"Newton iteration on the {kind} map of section {flow.section!r} ({flow.method}, "
+            f"{coords} coordinates) {start}: converged after {it} map evaluations, "
+            f"last step {abs(step):.1e}, section point good to about {tol:.0e}, "
+            f"|P(a) - a| = {residual:.1e}")

@@ -7,11 +7,11 @@ from collections.abc import Callable
 
 import numpy as np
 
-from oscillators.analysis.cycles.flow import _Arc, _Flow
+from oscillators.analysis.cycles.flow import SectionArc, SectionFlow
 from oscillators.analysis.cycles.results import LimitCycle
 from oscillators.core.system import Trajectory
 
-__all__ = []
+__all__ = ["build_limit_cycle"]
 
 Array = np.ndarray
 
@@ -19,7 +19,7 @@ Array = np.ndarray
 class _OrbitSol:
     """Dense output of one period in (x, v), periodically continued."""
 
-    def __init__(self, flow: _Flow, arc: _Arc, period: float) -> None:
+    def __init__(self, flow: SectionFlow, arc: SectionArc, period: float) -> None:
         self.flow, self.arc, self.period = flow, arc, period
         self.starts = np.array([p.t[0] for p in arc.pieces])
         self.span = arc.time  # length of the integrated arc (half or full period)
@@ -68,12 +68,37 @@ def _extremes(fun: Callable[[Array], Array], t: Array, y: Array) -> tuple[float,
     return out[0], out[1]
 
 
-def _build_cycle(
-    flow: _Flow, arc: _Arc, residual: float, iterations: int, message: str, n_points: int
+def build_limit_cycle(
+    flow: SectionFlow, arc: SectionArc, residual: float, iterations: int, message: str,
+    n_points: int,
 ) -> LimitCycle:
+    """The :class:`LimitCycle` of a converged arc: period, multiplier, orbit, extremes.
+
+    Parameters
+    ----------
+    flow : SectionFlow
+        The evaluator that integrated ``arc``.
+    arc : SectionArc
+        The converged (half-)turn, with dense output.
+    residual, iterations, message
+        As returned by :func:`~oscillators.analysis.cycles.newton.newton_cycle`.
+    n_points : int
+        Number of uniform samples added to the solver steps in ``orbit``.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.analysis.cycles.newton import newton_cycle
+    >>> from oscillators.analysis.cycles.options import prepare_flow
+    >>> flow, half, t_max = prepare_flow(osc.van_der_pol(1.0))
+    >>> arc, residual, iterations, message = newton_cycle(flow, 2.0, half, t_max, 1e-12, 50)
+    >>> lc = build_limit_cycle(flow, arc, residual, iterations, message, n_points=50)
+    >>> round(lc.period, 6), round(lc.amplitude, 6), round(lc.x_range[0], 6)
+    (6.663287, 2.00862, -2.00862)
+    """
     half = arc.half
     period = 2.0 * arc.time if half else arc.time
-    log_mult = 2.0 * arc.q if half else arc.q
+    log_mult = 2.0 * arc.log_jacobian if half else arc.log_jacobian
     multiplier = math.exp(log_mult) if log_mult < 700 else math.inf
     sol = _OrbitSol(flow, arc, period)
     # samples: the solver's own steps (stored states, free) and a uniform grid (dense output)

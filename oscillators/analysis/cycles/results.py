@@ -9,13 +9,27 @@ import numpy as np
 
 from oscillators.core.system import Trajectory
 
-__all__ = []
+__all__ = ["CycleScan", "LimitCycle", "NoCycleError", "ReturnMap"]
 
 Array = np.ndarray
 
 
 class NoCycleError(ValueError):
-    """No isolated periodic orbit was found where one was looked for."""
+    """No isolated periodic orbit was found where one was looked for.
+
+    A ``ValueError``: raised by :func:`limit_cycle` when the orbits spiral into an
+    equilibrium, escape, never return or form a family of closed orbits, and by
+    :func:`return_map` when the orbit does not come back to the section.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> try:
+    ...     osc.limit_cycle(osc.linear_damped(0.2))
+    ... except NoCycleError as exc:
+    ...     print(str(exc)[:44])
+    no limit cycle near a = 2: the iteration ran
+    """
 
 
 @dataclass
@@ -36,6 +50,15 @@ class ReturnMap:
         ``int div f dt`` along the arc.
     half : bool
         Whether this is the half-turn map of an odd-symmetric system.
+    displacement : float
+        (property) ``P(a) - a``.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> r = osc.return_map(osc.van_der_pol(1.0), 3.0)   # outside the cycle: amplitudes shrink
+    >>> r.displacement < 0, 0 < r.derivative < 1, r.half
+    (True, True, False)
     """
 
     a: float
@@ -86,10 +109,20 @@ class LimitCycle:
         Number of map evaluations of the Newton iteration.
     residual : float
         ``|P(a) - a|`` at the last evaluation.
-    success : bool
-        Always True for a returned cycle (failures raise :class:`NoCycleError`).
     message : str
-        How the iteration ended.
+        How the cycle was found (the map, section, integrator, coordinates and start of
+        the Newton iteration) and how accurate it is (last step, tolerance of the section
+        point, residual). A returned cycle has always converged: a cycle that is not found
+        raises :class:`NoCycleError`.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> lc = osc.limit_cycle(osc.van_der_pol(1.0))
+    >>> round(lc.period, 6), lc.stable, lc.symmetric, lc.coordinates
+    (6.663287, True, True, 'phase')
+    >>> print(lc.message.split(": ")[0])
+    Newton iteration on the half-turn map of section 'v=0' (DOP853, phase coordinates) from a = 2
     """
 
     period: float
@@ -107,8 +140,7 @@ class LimitCycle:
     coordinates: str
     iterations: int
     residual: float
-    success: bool = True
-    message: str = ""
+    message: str
 
 
 @dataclass
@@ -127,6 +159,17 @@ class CycleScan:
         ``P(a) - a`` on the grid (NaN where the orbit did not return).
     half : bool
         Whether ``P`` is the half-turn map.
+    amplitudes : list of float
+        (property) The amplitudes of the cycles.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> scan = osc.limit_cycles(osc.van_der_pol(1.0), (1.0, 3.0), n=3)
+    >>> len(scan), [round(a, 5) for a in scan.amplitudes], scan[0].stable
+    (1, [2.00862], True)
+    >>> scan.a.tolist(), bool(scan.displacement[0] > 0 > scan.displacement[-1])
+    ([1.0, 2.0, 3.0], True)
     """
 
     cycles: list[LimitCycle]

@@ -1,4 +1,8 @@
-"""Structure of ``accel`` read off samples: odd symmetry and the Liénard form ``-f(x) v - g(x)``."""
+"""Structure of ``accel`` read off samples: damping, odd symmetry, Liénard form ``-f(x) v - g(x)``.
+
+Samples cannot prove an identity; they decide which method to use (and refuse the one kind
+of system that has no isolated cycle by its structure), never what the answer is.
+"""
 
 from __future__ import annotations
 
@@ -9,7 +13,7 @@ from numpy.polynomial import Polynomial
 
 from oscillators.core.system import System
 
-__all__ = []
+__all__ = ["is_odd_symmetric", "is_undamped", "lienard_form"]
 
 Array = np.ndarray
 
@@ -23,8 +27,48 @@ def _sample_accel(system: System, x: Array, v: Array) -> Array:
             return np.full(np.shape(x), np.nan)
 
 
-def _is_odd(system: System, center: float) -> bool:
-    """True when ``accel(2c - x, -v) = -accel(x, v)`` at sample points (to rounding)."""
+def is_undamped(system: System, center: float = 0.0) -> bool:
+    """True when ``accel`` does not depend on ``v`` at sample points (to rounding).
+
+    Such a system is ``x'' = -g(x)``: its flow preserves area (``div f = 0``), so its closed
+    orbits come in families and none is an isolated limit cycle, whatever its parameters
+    are called (van der Pol at ``mu = 0``). An ``accel`` that cannot be evaluated on arrays
+    is not judged (False).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> from oscillators.core.system import System
+    >>> is_undamped(System("k = 0", lambda x, v: -x - 0.0 * (x**2 - 1) * v))
+    True
+    >>> is_undamped(osc.van_der_pol(0.1)), is_undamped(osc.linear_damped(0.2))
+    (False, False)
+    """
+    rng = np.random.default_rng(20240522)
+    x = center + rng.uniform(-4.0, 4.0, 24)
+    v = rng.uniform(-4.0, 4.0, 24)
+    a1 = _sample_accel(system, x, v)
+    a0 = _sample_accel(system, x, 0.0 * v)
+    if not (np.all(np.isfinite(a1)) and np.all(np.isfinite(a0))):
+        return False
+    return bool(np.max(np.abs(a1 - a0)) <= 1e-14 * max(1.0, float(np.max(np.abs(a0)))))
+
+
+def is_odd_symmetric(system: System, center: float = 0.0) -> bool:
+    """True when ``accel(2c - x, -v) = -accel(x, v)`` at sample points (to rounding).
+
+    Then the orbits are symmetric under the half turn about ``(center, 0)`` and the
+    half-turn map from a right to a left turning point finds the same cycles.
+
+    Examples
+    --------
+    >>> import oscillators as osc, sympy as sp
+    >>> X = sp.Symbol("x")
+    >>> is_odd_symmetric(osc.van_der_pol(1.0)), is_odd_symmetric(osc.rayleigh(1.0))
+    (True, True)
+    >>> is_odd_symmetric(osc.lienard_system(-(1 + X - X**2), X))     # Exercise 5.12
+    False
+    """
     rng = np.random.default_rng(20240521)
     x = center + rng.uniform(-3.0, 3.0, 24)
     v = rng.uniform(-3.0, 3.0, 24)
@@ -52,10 +96,22 @@ def _fit_polynomial(fun: Callable[[Array], Array], max_degree: int = 12) -> Poly
     return None
 
 
-def _lienard_form(system: System) -> tuple[Polynomial, Polynomial | None] | None:
-    """``(f, g)`` when ``accel = -f(x) v - g(x)`` with polynomial ``f`` (``g`` may be None).
+def lienard_form(system: System) -> tuple[Polynomial, Polynomial | None] | None:
+    """``(f, g)`` when ``accel = -f(x) v - g(x)`` with polynomial ``f``, else None.
 
     ``g`` is returned as a polynomial when it is one (for fast evaluation), else None.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> f, g = lienard_form(osc.van_der_pol(2.0))
+    >>> f.coef.round(10).tolist(), g.coef.round(10).tolist()    # f = 2 (x^2 - 1), g = x
+    ([-2.0, 0.0, 2.0], [0.0, 1.0])
+    >>> f, g = lienard_form(osc.damped_pendulum(0.1))      # g = sin x is no polynomial
+    >>> f.coef.round(10).tolist(), g
+    ([0.2], None)
+    >>> lienard_form(osc.rayleigh(1.0)) is None             # accel is cubic in v
+    True
     """
     rng = np.random.default_rng(7)
     x = rng.uniform(-4.0, 4.0, 16)

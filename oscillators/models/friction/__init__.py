@@ -34,17 +34,19 @@ Examples
 ('stick', -0.2)
 """
 
-# One submodule per oscillator: hybrid (the event-driven engine shared by all), coulomb,
-# braking_zone, quadratic_damping, belt. The public names are re-exported here.
+# One submodule per oscillator (coulomb, braking_zone, quadratic_damping, belt with its
+# friction law in belt_friction_law), and the event-driven engine they share: hybrid (the
+# modes and their switches) and hybrid_run (what a run records). The public names are
+# re-exported here.
 from __future__ import annotations
 
 from oscillators.models.friction.belt import (
     BeltEquilibrium,
     BeltFriction,
-    friction_law,
     froude_pendulum,
     stick_slip,
 )
+from oscillators.models.friction.belt_friction_law import friction_law
 from oscillators.models.friction.braking_zone import (
     BrakingSequence,
     BrakingZone,

@@ -17,38 +17,22 @@ from typing import Any
 import numpy as np
 
 from oscillators.core import validate as val
-from oscillators.models.friction.hybrid import ModeSwitch, Rhs, _Hybrid, _zeros_like
+from oscillators.models._terms import zeros_of
+from oscillators.models.friction.belt_friction_law import (
+    friction_branches,
+    r_minus,
+    r_plus,
+)
+from oscillators.models.friction.hybrid import HybridSystem, ModeSwitch, Rhs
 
-__all__ = []
+__all__ = [
+    "BeltEquilibrium",
+    "BeltFriction",
+    "froude_pendulum",
+    "stick_slip",
+]
 
 Array = np.ndarray
-
-
-def _r_minus(v: float) -> float:
-    return 0.5 + 0.5 * (v + 1.0) ** 2
-
-
-def _r_plus(v: float) -> float:
-    return -0.5 - 0.5 * (v - 1.0) ** 2
-
-
-def friction_law(v_rel: Array | float) -> Array:
-    """The textbook's friction force ``r(v)`` against the relative velocity (Fig. 5.14).
-
-    ``r(v) = 1/2 + (v + 1)^2 / 2`` for ``v < 0`` and ``-1/2 - (v - 1)^2 / 2`` for
-    ``v > 0``. At ``v = 0`` the force is set-valued (any value in ``[-r0, r0]``); this
-    function returns the middle of that set, 0, there.
-
-    Examples
-    --------
-    >>> [float(r) for r in friction_law([-0.5, 0.0, 0.5])]
-    [0.625, 0.0, -0.625]
-    """
-    v = np.asarray(v_rel, dtype=float)
-    if not np.all(np.isfinite(v)):
-        raise ValueError("v_rel must contain finite numbers only")
-    slip = np.where(v > 0, -0.5 - 0.5 * (v - 1) ** 2, 0.0)
-    return np.where(v < 0, 0.5 + 0.5 * (v + 1) ** 2, slip)
 
 
 @dataclass
@@ -70,6 +54,15 @@ class BeltEquilibrium:
         ``r'(-v0) > 2 delta``: small vibrations grow.
     dr : float
         ``r'(-v0)``, the slope of the friction law at the equilibrium.
+
+    Examples
+    --------
+    >>> from oscillators.models.friction import stick_slip
+    >>> eq = stick_slip(v0=0.5, delta=0.01).fixed_point()
+    >>> eq.x, eq.dr, eq.jacobian.tolist()
+    (0.625, 0.5, [[0.0, 1.0], [-1.0, 0.48]])
+    >>> eq.kind, eq.self_excited                  # r'(-v0) = 0.5 > 2 delta = 0.02
+    ('unstable focus', True)
     """
 
     x: float
@@ -92,7 +85,7 @@ def _classify(ev: Array) -> str:
 
 
 @dataclass(frozen=True, eq=False, repr=False)
-class BeltFriction(_Hybrid):
+class BeltFriction(HybridSystem):
     """``x'' + 2 delta x' + g(x) = r(x' - v0)`` on a belt or shaft moving at ``v0``.
 
     ``g(x) = x`` for the stick-slip oscillator (textbook Eq. (5.25)),
@@ -100,6 +93,28 @@ class BeltFriction(_Hybrid):
     (``v < v0``), ``"slip+"`` (``v > v0``) and ``"stick"`` (``v = v0`` exactly, ``x``
     growing linearly), which lasts while the friction needed, ``g(x) + 2 delta v0``, stays
     within ``[-r0, r0]``. See :func:`stick_slip` and :func:`froude_pendulum`.
+
+    Attributes
+    ----------
+    v0, delta, r0, omega0 : float
+        Belt speed, damping ratio, static friction threshold and (for the pendulum) the
+        small-oscillation frequency.
+    restoring : {"linear", "sine"}
+        ``g(x) = x`` or ``omega0^2 sin x``.
+    r_minus, r_plus : callable
+        The friction law's branches for relative velocity ``< 0`` and ``> 0``.
+    dr_minus : callable or None
+        The derivative of ``r_minus``, when known.
+
+    Examples
+    --------
+    >>> from oscillators.models.friction import BeltFriction, stick_slip
+    >>> s = stick_slip()
+    >>> isinstance(s, BeltFriction), s.restoring, s.detachment_point
+    (True, 'linear', (0.99, 0.5))
+    >>> tr = s.integrate((0.0, 0.5), 10.0)        # on the belt, inside the sticky segment
+    >>> tr.modes[0], sorted(set(tr.modes))
+    ('stick', ['slip-', 'stick'])
     """
 
     v0: float = 0.5
@@ -107,8 +122,8 @@ class BeltFriction(_Hybrid):
     r0: float = 1.0
     omega0: float = 1.0
     restoring: str = "linear"
-    r_minus: Callable[[float], float] = _r_minus
-    r_plus: Callable[[float], float] = _r_plus
+    r_minus: Callable[[float], float] = r_minus
+    r_plus: Callable[[float], float] = r_plus
     dr_minus: Callable[[float], float] | None = None
 
     # restoring force and the friction needed to stick
@@ -143,7 +158,8 @@ class BeltFriction(_Hybrid):
         jac = np.array([[0.0, 1.0], [-self.dg(x0), dr - 2 * self.delta]])
         ev = np.linalg.eigvals(jac)
         ev = ev[np.argsort(ev.imag)]
-        return BeltEquilibrium(x0, jac, ev, _classify(ev), dr > 2 * self.delta, dr)
+        return BeltEquilibrium(x=x0, jacobian=jac, eigenvalues=ev, kind=_classify(ev),
+                               self_excited=dr > 2 * self.delta, dr=dr)
 
     @property
     def slope_jump(self) -> float:
@@ -224,24 +240,10 @@ class BeltFriction(_Hybrid):
         xe = max(xe, x)
         return (xe - x) / v0, new, xe, v0
 
-    def _forever_message(self) -> str:
+    def forever_message(self) -> str:
         return (f"sticks and moves with the {'belt' if self.restoring == 'linear' else 'shaft'} "
                 f"forever: r0 = {self.r0:g} > omega0^2 + 2 delta v0 = "
                 f"{self.omega0**2 + 2 * self.delta * self.v0:g}, no detachment point")
-
-
-def _friction_branches(
-    r: Any, name: str
-) -> tuple[Callable[[float], float], Callable[[float], float], Callable[[float], float] | None]:
-    if r is None:
-        return _r_minus, _r_plus, lambda v: v + 1.0
-    if isinstance(r, tuple) and len(r) == 2 and all(callable(f) for f in r):
-        rm, rp = r
-        return (lambda v: float(rm(v))), (lambda v: float(rp(v))), None
-    if callable(r):
-        return (lambda v: float(r(min(v, -1e-300)))), (lambda v: float(r(max(v, 1e-300)))), None
-    raise ValueError(f"{name} must be None, a callable of the relative velocity, or a pair of "
-                     f"callables (branch v < 0, branch v > 0), got {r!r}")
 
 
 def _belt_system(
@@ -252,7 +254,7 @@ def _belt_system(
     delta = val.nonnegative("delta", delta)
     r0 = val.positive("r0", r0)
     omega0 = val.positive("omega0", omega0)
-    rm, rp, drm = _friction_branches(r, rname)
+    rm, rp, drm = friction_branches(r, rname)
     if not (math.isfinite(rm(0.0)) and math.isfinite(rp(0.0))):
         raise ValueError(f"{rname} must be finite next to zero relative velocity")
     if rm(0.0) > r0 * (1 + 1e-12) or rp(0.0) < -r0 * (1 + 1e-12):
@@ -270,12 +272,12 @@ def _belt_system(
         need = g(x) + 2 * delta * v0
         at_belt = np.where(np.abs(need) <= r0, 0.0, np.where(need > 0, r0 - need, -r0 - need))
         slip = np.where(vr < 0, rm_v(np.minimum(vr, 0.0)), rp_v(np.maximum(vr, 0.0)))
-        return np.where(vr == 0, at_belt, slip - 2 * delta * v - g(x)) + _zeros_like(x, v)
+        return np.where(vr == 0, at_belt, slip - 2 * delta * v - g(x)) + zeros_of(x, v)
 
     coord = "x" if restoring == "linear" else r"\varphi"
     gtex = "x" if restoring == "linear" else rf"{w2:g}\sin\varphi"
     return BeltFriction(
-        name, accel, params={"v0": v0, "delta": delta, "r0": r0, "omega0": omega0},
+        name=name, accel=accel, params={"v0": v0, "delta": delta, "r0": r0, "omega0": omega0},
         potential=(lambda x: 0.5 * np.asarray(x, float) ** 2) if restoring == "linear" else (
             lambda x: w2 * (1 - np.cos(x))),
         equation=(rf"\ddot {coord} + {2 * delta:g}\,\dot {coord} + {gtex}"

@@ -13,19 +13,46 @@ from dataclasses import dataclass
 import numpy as np
 
 from oscillators.core import validate as val
-from oscillators.models.friction.hybrid import _EDGE, ModeSwitch, Rhs, _Hybrid, _zeros_like
+from oscillators.models._terms import zeros_of
+from oscillators.models.friction.hybrid import (
+    EDGE_RTOL,
+    HybridSystem,
+    ModeSwitch,
+    Rhs,
+)
 
-__all__ = []
+__all__ = [
+    "BrakingSequence",
+    "BrakingZone",
+    "braking_zone",
+    "braking_zone_half_vibrations",
+    "braking_zone_turning_points",
+]
 
 Array = np.ndarray
 
 
 @dataclass(frozen=True, eq=False, repr=False)
-class BrakingZone(_Hybrid):
+class BrakingZone(HybridSystem):
     """``m x'' + k x = f_r`` with a braking force ``f`` only in ``|x| <= w`` (Exercise 5.5).
 
     Modes: ``"free"`` (``|x| > w``), ``"brake+"`` / ``"brake-"`` (in the zone, moving right /
     left) and ``"stick"`` (at rest in the zone with ``k |x| <= f``).
+
+    Attributes
+    ----------
+    k, f, half_width, mass : float
+        Stiffness, braking force, half-width ``w`` of the zone and mass.
+
+    Examples
+    --------
+    >>> from oscillators.models.friction import braking_zone
+    >>> s = braking_zone()
+    >>> tr = s.integrate((-3.0, 0.0), 20.0)
+    >>> sorted(set(tr.modes))
+    ['brake+', 'brake-', 'free', 'stick']
+    >>> s.turning_points(-3.0).half_vibrations
+    5
     """
 
     k: float = 2.0
@@ -39,7 +66,7 @@ class BrakingZone(_Hybrid):
 
     def _at_rest(self, x: float) -> str:
         w = self.half_width
-        if abs(x) <= w * (1 + _EDGE) and self.k * abs(x) <= self.f * (1 + _EDGE):
+        if abs(x) <= w * (1 + EDGE_RTOL) and self.k * abs(x) <= self.f * (1 + EDGE_RTOL):
             return "stick"
         if abs(x) > w:
             return "free"
@@ -111,10 +138,10 @@ def braking_zone(
         x, v = np.asarray(x, float), np.asarray(v, float)
         inside = np.abs(x) <= w
         brake = np.where(v > 0, -f, np.where(v < 0, f, np.clip(k * x, -f, f)))
-        return (-k * x + np.where(inside, brake, 0.0)) / m + _zeros_like(x, v)
+        return (-k * x + np.where(inside, brake, 0.0)) / m + zeros_of(x, v)
 
     return BrakingZone(
-        "braking zone", accel, params={"k": k, "f": f, "half_width": w, "mass": m},
+        name="braking zone", accel=accel, params={"k": k, "f": f, "half_width": w, "mass": m},
         potential=lambda x: 0.5 * k / m * np.asarray(x, float) ** 2,
         equation=rf"{m:g}\,\ddot x + {k:g}\,x = f_r,\ |f_r| = {f:g}\ \mathrm{{for}}\ |x| \le {w:g}",
         k=k, f=f, half_width=w, mass=m,
@@ -139,6 +166,13 @@ class BrakingSequence:
         Number of complete crossings of the zone (each costs ``2 f w`` of energy).
     sticky_zone : tuple of float
         ``(-min(f/k, w), min(f/k, w))``.
+
+    Examples
+    --------
+    >>> from oscillators.models.friction import braking_zone_turning_points
+    >>> seq = braking_zone_turning_points(-3.0, k=2.0, f=1.0, half_width=1.0)
+    >>> seq.half_vibrations, seq.zone_crossings, seq.sticky_zone, seq.rest_position
+    (5, 4, (-0.5, 0.5), 0.0)
     """
 
     turning_points: Array
@@ -212,7 +246,10 @@ def braking_zone_turning_points(
             raise RuntimeError("too many swings")
     x = np.array(xs)
     c = min(f / k, w)
-    return BrakingSequence(x, 0.5 * k * x**2, len(xs) - 1, float(x[-1]), crossings, (-c, c))
+    return BrakingSequence(
+        turning_points=x, energies=0.5 * k * x**2, half_vibrations=len(xs) - 1,
+        rest_position=float(x[-1]), zone_crossings=crossings, sticky_zone=(-c, c),
+    )
 
 
 def braking_zone_half_vibrations(

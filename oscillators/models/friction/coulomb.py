@@ -12,19 +12,40 @@ from dataclasses import dataclass
 import numpy as np
 
 from oscillators.core import validate as val
-from oscillators.models.friction.hybrid import _EDGE, ModeSwitch, Rhs, _Hybrid, _zeros_like
+from oscillators.models._terms import zeros_of
+from oscillators.models.friction.hybrid import (
+    EDGE_RTOL,
+    HybridSystem,
+    ModeSwitch,
+    Rhs,
+)
 
-__all__ = []
+__all__ = ["Coulomb", "CoulombSequence", "coulomb", "coulomb_turning_points"]
 
 Array = np.ndarray
 
 
 @dataclass(frozen=True, eq=False, repr=False)
-class Coulomb(_Hybrid):
+class Coulomb(HybridSystem):
     """``x'' + x = -c0 sgn(x')`` with sticking for ``|x| <= c0`` (see :func:`coulomb`).
 
     Modes: ``"slip+"`` (``v > 0``, a half circle about ``-c0``), ``"slip-"`` (``v < 0``,
     about ``+c0``) and ``"stick"`` (rest, forever).
+
+    Attributes
+    ----------
+    c0 : float
+        ``f0/k``, the half-width of the sticky zone.
+
+    Examples
+    --------
+    >>> from oscillators.models.friction import Coulomb, coulomb
+    >>> s = coulomb(0.5)
+    >>> isinstance(s, Coulomb), s.c0
+    (True, 0.5)
+    >>> tr = s.integrate((2.0, 0.0), 10.0)
+    >>> tr.modes[0], tr.modes[-1], tr.message
+    ('slip-', 'stick', 'came to rest in the sticky zone')
     """
 
     c0: float = 0.25
@@ -47,7 +68,7 @@ class Coulomb(_Hybrid):
 
     def _transition(self, mode: str, label: str, x: float, v: float) -> tuple[str, float, float]:
         # a turning point on the edge of the sticky zone (up to integration error) sticks
-        if abs(x) <= self.c0 * (1 + _EDGE):
+        if abs(x) <= self.c0 * (1 + EDGE_RTOL):
             return "stick", x, 0.0
         return self._initial_mode(x, 0.0), x, 0.0
 
@@ -76,10 +97,10 @@ def coulomb(f0_over_k: float = 0.25) -> Coulomb:
         # for vector-field plots only; integration goes mode by mode
         x, v = np.asarray(x, float), np.asarray(v, float)
         at_rest = np.where(np.abs(x) <= c0, 0.0, np.where(x > 0, c0 - x, -c0 - x))
-        return np.where(v > 0, -x - c0, np.where(v < 0, -x + c0, at_rest)) + _zeros_like(x, v)
+        return np.where(v > 0, -x - c0, np.where(v < 0, -x + c0, at_rest)) + zeros_of(x, v)
 
     return Coulomb(
-        "Coulomb friction", accel, params={"c0": c0},
+        name="Coulomb friction", accel=accel, params={"c0": c0},
         potential=lambda x: 0.5 * np.asarray(x, float) ** 2,
         equation=rf"\ddot x + x = -{c0:g}\,\mathrm{{sgn}}(\dot x)", c0=c0,
     )
@@ -110,6 +131,16 @@ class CoulombSequence:
         Times of the turning points (each swing lasts ``pi`` with ``omega0 = 1``).
     c0, k : float
         Sticky half-width ``f0/k`` and stiffness (``f0 = k c0``).
+
+    Examples
+    --------
+    >>> from oscillators.models.friction import coulomb_turning_points
+    >>> seq = coulomb_turning_points(3.2, 0.5)
+    >>> seq.centres.tolist(), [round(float(r), 12) for r in seq.radii]
+    ([0.5, -0.5, 0.5], [2.7, 1.7, 0.7])
+    >>> x, y = seq.half_circle(0, n=3)            # from x_0 = 3.2 through the lower half plane
+    >>> [round(float(c), 12) for c in x], round(float(y[1]), 12)
+    ([3.2, 0.5, -2.2], -2.7)
     """
 
     turning_points: Array

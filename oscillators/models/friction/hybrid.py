@@ -1,17 +1,20 @@
 """The event-driven engine of the friction oscillators: modes switched at events.
 
-A :class:`_Hybrid` system is a set of modes, each with a smooth law of motion, and events
+A :class:`HybridSystem` is a set of modes, each with a smooth law of motion, and events
 that switch between them. Every slip mode is integrated by ``solve_ivp`` (DOP853) up to its
 switching event; sticking is a mode of its own whose motion is known exactly and whose end
-a subclass gives in closed form. Subclasses define the modes; this module does the rest:
-the switching, the user events, the dense output and the :class:`Trajectory`.
+a subclass gives in closed form. Subclasses (:mod:`~oscillators.models.friction.coulomb`,
+:mod:`~oscillators.models.friction.braking_zone`, :mod:`~oscillators.models.friction.belt`)
+define the modes; this module does the rest: the switching and the caller's events. What a
+run records, and the :class:`~oscillators.core.system.Trajectory` made from it, are in
+:mod:`oscillators.models.friction.hybrid_run`.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import numpy as np
@@ -21,16 +24,23 @@ from scipy.optimize import brentq
 from oscillators.core import validate as val
 from oscillators.core.events import Event, as_events
 from oscillators.core.system import System, Trajectory
+from oscillators.models.friction.hybrid_run import (
+    HybridRun,
+    Segment,
+    Switch,
+    TerminalEventReached,
+)
 
 __all__ = []
 
 Array = np.ndarray
 
+#: The law of motion of one mode, as ``solve_ivp`` takes it: ``rhs(t, (x, v)) -> [x', v']``.
 Rhs = Callable[[float, Array], list[float]]
 
 
 #: Relative tolerance for a turning point on the edge of a sticky zone (integration error).
-_EDGE = 1e-9
+EDGE_RTOL = 1e-9
 
 
 #: A switch out of a mode: (label, g(x, v), direction); the mode ends where g crosses 0
@@ -39,66 +49,8 @@ _EDGE = 1e-9
 ModeSwitch = tuple[str, Callable[[float, float], float], float]
 
 
-@dataclass
-class _Segment:
-    """One mode on ``[t0, t1]``: dense output of a slip, or the exact motion of a stick."""
-
-    mode: str
-    t0: float
-    t1: float
-    sol: Any = None
-    x0: float = 0.0
-    v: float = 0.0
-    steps: Array | None = None
-
-    def __call__(self, t: Array) -> Array:
-        if self.sol is None:
-            return np.vstack([self.x0 + self.v * (t - self.t0), np.full_like(t, self.v)])
-        return self.sol(t)
-
-
-class _PiecewiseSol:
-    """Dense output of a hybrid trajectory: ``sol(t)`` gives the state(s) ``(x, v)``."""
-
-    def __init__(self, segments: list[_Segment]) -> None:
-        self.segments = segments
-        self.starts = np.array([s.t0 for s in segments])
-
-    def __call__(self, t: Array | float) -> Array:
-        t = np.asarray(t, dtype=float)
-        flat = t.ravel()
-        idx = np.clip(np.searchsorted(self.starts, flat, side="right") - 1, 0,
-                      len(self.segments) - 1)
-        out = np.empty((2, flat.size))
-        for k in np.unique(idx):
-            m = idx == k
-            out[:, m] = self.segments[k](flat[m])
-        return out.reshape((2, *t.shape))
-
-
-@dataclass
-class _Run:
-    segments: list[_Segment]
-    switches: list[tuple[float, str, str, float, float]]
-    turning: list[tuple[float, float, float]]
-    success: bool
-    message: str
-    nfev: int
-    t_end: float
-    sticks_forever: bool = False
-    user: dict[str, list[tuple[float, float, float]]] = field(default_factory=dict)
-
-
-class _Stop(Exception):
-    """A terminal user event: the run ends at ``t``."""
-
-    def __init__(self, t: float, message: str) -> None:
-        super().__init__(message)
-        self.t, self.message = t, message
-
-
 @dataclass(frozen=True, eq=False, repr=False)
-class _Hybrid(System):
+class HybridSystem(System):
     """A non-smooth oscillator integrated mode by mode (subclasses define the modes)."""
 
     smooth: ClassVar[bool] = False
@@ -124,11 +76,12 @@ class _Hybrid(System):
         """``(duration, next mode, x, v)`` at the end of a stick, or None (sticks forever)."""
         return None
 
-    def _forever_message(self) -> str:
+    def forever_message(self) -> str:
+        """The message of a run that ends in a stick that never ends."""
         return "came to rest in the sticky zone"
 
     # -- the engine ----------------------------------------------------------------------------
-    def _run(
+    def run(
         self,
         y0: Sequence[float],
         t_end: float,
@@ -138,14 +91,20 @@ class _Hybrid(System):
         atol: float = 1e-13,
         max_step: float = math.inf,
         max_switches: int = 100_000,
-        stop: Callable[[tuple[float, str, str, float, float]], bool] | None = None,
+        stop: Callable[[Switch], bool] | None = None,
         mode: str | None = None,
         user_events: Sequence[Event] = (),
-    ) -> _Run:
+    ) -> HybridRun:
+        """Integrate mode by mode from ``y0`` until ``t_end`` (or ``stop(switch)`` is true).
+
+        ``mode`` forces the first mode (default: the one the state is in); the tolerances
+        and ``max_step`` apply inside the slips. Returns the record of the run.
+        """
         x, v = float(y0[0]), float(y0[1])
         mode = self._initial_mode(x, v) if mode is None else mode
-        run = _Run([], [], [], True, f"reached t_end = {t_end:g}", 0, t_start,
-                   user={e.name: [] for e in user_events})
+        run = HybridRun(segments=[], switches=[], turning=[], success=True,
+                        message=f"reached t_end = {t_end:g}", nfev=0, t_end=t_start,
+                        user={e.name: [] for e in user_events})
         t = t_start
         try:
             while t < t_end:
@@ -166,7 +125,7 @@ class _Hybrid(System):
                 t, _, mode, x, v = nxt
                 if stop is not None and stop(nxt):
                     break
-        except _Stop as hit:
+        except TerminalEventReached as hit:
             run.message = hit.message
             seg = run.segments[-1]
             seg.t1 = hit.t
@@ -177,28 +136,28 @@ class _Hybrid(System):
         return run
 
     def _stick_phase(
-        self, run: _Run, t: float, x: float, t_end: float, user_events: Sequence[Event]
-    ) -> tuple[float, str, str, float, float] | None:
+        self, run: HybridRun, t: float, x: float, t_end: float, user_events: Sequence[Event]
+    ) -> Switch | None:
         """Stick from ``(t, x)``; returns the switch ``(t, old, new, x, v)`` or None."""
         vs = self._stick_velocity()
         exit_ = self._stick_exit(x)
         if exit_ is not None and exit_[0] == 0.0:  # leaves at once (e.g. stuck exactly at C)
             return t, self.stick_mode, exit_[1], exit_[2], exit_[3]
         t1 = t_end if exit_ is None else min(t_end, t + exit_[0])
-        seg = _Segment(self.stick_mode, t, t1, x0=x, v=vs)
+        seg = Segment(mode=self.stick_mode, t0=t, t1=t1, x0=x, v=vs)
         run.segments.append(seg)
         self._user_roots_stick(run, seg, user_events)
         if exit_ is None:
-            run.sticks_forever, run.message = True, self._forever_message()
+            run.sticks_forever, run.message = True, self.forever_message()
             return None
         if t + exit_[0] >= t_end:
             return None
         return t + exit_[0], self.stick_mode, exit_[1], exit_[2], exit_[3]
 
     def _slip_phase(
-        self, run: _Run, mode: str, t: float, x: float, v: float, t_end: float, rtol: float,
+        self, run: HybridRun, mode: str, t: float, x: float, v: float, t_end: float, rtol: float,
         atol: float, max_step: float, user_events: Sequence[Event],
-    ) -> tuple[float, str, str, float, float] | None:
+    ) -> Switch | None:
         """One slip mode up to its switching event; returns the switch or None."""
         events = self._events(mode)
         funcs: list[Callable[[float, Array], float]] = []
@@ -228,7 +187,7 @@ class _Hybrid(System):
             run.success, run.message = False, f"integration failed in mode {mode!r}: {sol.message}"
             return None
         t1 = float(sol.t[-1])
-        run.segments.append(_Segment(mode, t, t1, sol=sol.sol, steps=sol.t))
+        run.segments.append(Segment(mode=mode, t0=t, t1=t1, sol=sol.sol, steps=sol.t))
         eps = 1e-12 * (1.0 + abs(t))
         n_own = len(events)
         run.turning += [(float(te), float(ye[0]), 0.0) for te, ye in
@@ -237,7 +196,7 @@ class _Hybrid(System):
             hits = [(float(te), float(ye[0]), float(ye[1])) for te, ye in
                     zip(sol.t_events[n_own + 1 + k], sol.y_events[n_own + 1 + k], strict=True)
                     if te > t + eps]
-            self._record(run, ue, hits)
+            run.record(ue, hits)
         if sol.status != 1:
             return None
         fired = [i for i in range(n_own) if sol.t_events[i].size]
@@ -249,7 +208,7 @@ class _Hybrid(System):
             run.turning.append((t1, xe, 0.0))
         return t1, mode, new, xe, ve
 
-    def _user_roots_stick(self, run: _Run, seg: _Segment, user_events: Sequence[Event]
+    def _user_roots_stick(self, run: HybridRun, seg: Segment, user_events: Sequence[Event]
                           ) -> None:
         if not user_events or not seg.t1 > seg.t0:
             return
@@ -270,9 +229,9 @@ class _Hybrid(System):
                     if te > seg.t0 + eps:
                         x, v = seg(np.array([te]))[:, 0]
                         hits.append((float(te), float(x), float(v)))
-            self._record(run, ue, hits)
+            run.record(ue, hits)
 
-    def _junction_events(self, run: _Run, switch: tuple[float, str, str, float, float],
+    def _junction_events(self, run: HybridRun, switch: Switch,
                          user_events: Sequence[Event]) -> None:
         """Events whose zero falls exactly on a mode switch (e.g. ``v = 0`` for Coulomb).
 
@@ -296,14 +255,7 @@ class _Hybrid(System):
             ga, gb = float(ue.fn(t1 - h, *before)), float(ue.fn(t1 + h, *after))
             up, down = ga < 0 < gb, ga > 0 > gb
             if (up and ue.direction >= 0) or (down and ue.direction <= 0):
-                self._record(run, ue, [(t1, x1, v1)])
-
-    @staticmethod
-    def _record(run: _Run, ue: Event, hits: list[tuple[float, float, float]]) -> None:
-        for hit in hits:
-            run.user[ue.name].append(hit)
-            if ue.terminal and len(run.user[ue.name]) >= ue.terminal:
-                raise _Stop(hit[0], f"terminal event {ue.name!r} at t = {hit[0]:g}")
+                run.record(ue, [(t1, x1, v1)])
 
     def integrate(
         self,
@@ -376,48 +328,7 @@ class _Hybrid(System):
             raise ValueError("events must be Event objects or callables fn(t, x, v) (named "
                              f"events are resolved by oscillators.simulate), got {events!r}")
         user = as_events(events)
-        run = self._run(y0, t_end, t_start=t_start, rtol=rtol, atol=atol, max_step=max_step,
-                        max_switches=max_switches, user_events=user)
-        return self._trajectory(run, n_points, t_eval, t_start, t_end)
+        run = self.run(y0, t_end, t_start=t_start, rtol=rtol, atol=atol, max_step=max_step,
+                       max_switches=max_switches, user_events=user)
+        return run.trajectory(self, n_points, t_eval, t_start, t_end)
 
-    def _trajectory(
-        self, run: _Run, n_points: int, t_eval: Sequence[float] | None, t_start: float = 0.0,
-        t_end: float | None = None,
-    ) -> Trajectory:
-        segs = run.segments
-        sol = _PiecewiseSol(segs)
-        if t_eval is not None:
-            t = np.asarray(t_eval, dtype=float)
-            if t.ndim != 1 or not np.all(np.isfinite(t)):
-                raise ValueError("t_eval must be a 1-d array of finite times")
-            hi = run.t_end if t_end is None else t_end
-            if t.size and (t.min() < t_start or t.max() > hi + 1e-12 * (1 + abs(hi))):
-                raise ValueError(f"t_eval must lie in [{t_start:g}, {hi:g}]")
-            t = t[t <= run.t_end]  # a terminal event may have ended the run earlier
-        else:
-            parts = [np.linspace(t_start, run.t_end, n_points)]
-            for s in segs:
-                parts.append(s.steps if s.steps is not None else np.array([s.t0, s.t1]))
-            t = np.unique(np.concatenate(parts))
-            t = t[t <= run.t_end]
-        xv = sol(t)
-        starts = np.array([s.t0 for s in segs])
-        idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(segs) - 1)
-        modes = np.array([segs[i].mode for i in idx], dtype=object)
-        sw, tp = run.switches, run.turning
-        events = {"turning": np.array([p[0] for p in tp]),
-                  "switch": np.array([s[0] for s in sw])}
-        states = {"turning": np.array([[p[1], p[2]] for p in tp]).reshape(-1, 2),
-                  "switch": np.array([[s[3], s[4]] for s in sw]).reshape(-1, 2)}
-        for name, hits in run.user.items():
-            events[name] = np.array([h[0] for h in hits])
-            states[name] = np.array([[h[1], h[2]] for h in hits]).reshape(-1, 2)
-        return Trajectory(
-            t=t, x=xv[0], v=xv[1], system=self, success=run.success, message=run.message,
-            method="event-driven (DOP853 per mode, exact sticking)", nfev=run.nfev,
-            events=events, event_states=states, sol=sol, modes=modes,
-        )
-
-
-def _zeros_like(x: Any, v: Any) -> Array:
-    return np.zeros(np.broadcast(np.asarray(x), np.asarray(v)).shape)

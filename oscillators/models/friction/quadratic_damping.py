@@ -29,8 +29,9 @@ from scipy.integrate import quad
 from scipy.optimize import brentq
 
 from oscillators.core import validate as val
+from oscillators.core.formula import check_symbols
 from oscillators.core.system import System
-from oscillators.models._terms import _function_of_x, _latex, _zeros
+from oscillators.models._terms import function_of_x, latex_or, zeros_of
 
 __all__ = ["TurbulentSequence", "turbulent", "turbulent_turning_points"]
 
@@ -64,15 +65,15 @@ def turbulent(c: float, potential: Any = None, *, force: Callable | None = None)
             raise ValueError("force (a callable -U'(x)) is required when potential is callable")
         u, du, d2u, expr = potential, (lambda x: -np.asarray(force(x), float)), None, None
     else:
-        (u, du, d2u), expr = _function_of_x(potential, "potential", 2)
+        (u, du, d2u), expr = function_of_x(potential, "potential", 2)
 
     def accel(x: Array, v: Array) -> Array:
         v = np.asarray(v, float)
-        return -c * np.abs(v) * v - du(x) + _zeros(x, v)
+        return -c * np.abs(v) * v - du(x) + zeros_of(x, v)
 
     jac = None
     if d2u is not None:
-        jac = lambda x, v: (-d2u(x) + _zeros(x, v), -2 * c * np.abs(v) + _zeros(x, v))  # noqa: E731
+        jac = lambda x, v: (-d2u(x) + zeros_of(x, v), -2 * c * np.abs(v) + zeros_of(x, v))  # noqa: E731
     return System(
         "turbulent damping",
         accel,
@@ -80,7 +81,8 @@ def turbulent(c: float, potential: Any = None, *, force: Callable | None = None)
         jac=jac,
         potential=u,
         conservative=c == 0,
-        equation=rf"\ddot x + {c:g}\,|\dot x|\dot x + U'(x) = 0,\quad U = " + _latex(expr, "U(x)"),
+        equation=(rf"\ddot x + {c:g}\,|\dot x|\dot x + U'(x) = 0,\quad U = "
+                  + latex_or(expr, "U(x)")),
     )
 
 
@@ -110,6 +112,14 @@ class TurbulentSequence:
     amplitude_bound : float or None
         ``1/alpha`` for the linear spring: every turning point after the release is closer
         to 0 than this.
+
+    Examples
+    --------
+    >>> seq = turbulent_turning_points(-3.0, 1.0, n=3)        # linear spring, alpha = 1
+    >>> np.round(seq.turning_points, 4), seq.directions
+    (array([-3.    ,  0.9207, -0.5655,  0.4095]), array([ 1., -1.,  1.]))
+    >>> seq.method, seq.amplitude_bound
+    ('closed', 1.0)
     """
 
     turning_points: Array
@@ -157,9 +167,7 @@ def _potential_gradient(potential: Any, omega0: float) -> tuple[str, Callable[[f
                              f"callable U(x), got {potential!r}")
         return "pendulum", lambda x: w2 * math.sin(x)
     if isinstance(potential, sp.Basic):
-        names = {s.name for s in potential.free_symbols}
-        if not names <= {"x"}:
-            raise ValueError(f"potential may only contain the symbol x, got {sorted(names)}")
+        check_symbols(potential, ("x",), "potential")
         xs = next(iter(potential.free_symbols), sp.Symbol("x"))
         d = sp.lambdify(xs, sp.diff(potential, xs), modules="math")
         return "general", lambda x: w2 * float(d(x))

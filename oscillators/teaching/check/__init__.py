@@ -44,13 +44,6 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
-from oscillators.teaching.check._answers import DELTA as DELTA
-from oscillators.teaching.check._answers import EPS as EPS
-from oscillators.teaching.check._answers import TAU as TAU
-from oscillators.teaching.check._answers import THETA as THETA
-from oscillators.teaching.check._answers import A as A
 from oscillators.teaching.check._answers import read_formula
 from oscillators.teaching.check._judge import Trap as Trap
 from oscillators.teaching.check._judge_kind import KIND_VOCABULARY as KIND_VOCABULARY
@@ -89,7 +82,7 @@ from oscillators.teaching.check.pendulum import (
     exercise_5_4_fixed_point_type,
     exercise_5_4_saddle_eigenvalues,
 )
-from oscillators.teaching.check.registry import QUESTIONS, Question
+from oscillators.teaching.check.registry import CHECKERS, QUESTIONS, Question
 from oscillators.teaching.check.relaxation import (
     exercise_5_12_amplitude,
     exercise_5_12_folds,
@@ -163,6 +156,3 @@ __all__ = [
     "read_formula",
 ]
 
-CHECKERS: dict[str, Callable[..., CheckResult]] = {
-    name: globals()[name] for name in __all__ if name.startswith("exercise_")
-}

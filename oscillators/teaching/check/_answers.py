@@ -13,8 +13,8 @@ import sympy as sp
 
 from oscillators.core.formula import FormulaError, Grammar, exact_number, finite, parse
 from oscillators.core.symbols import DELTA, EPS, TAU, THETA, A
-from oscillators.teaching.check._evaluation import _evaluate
-from oscillators.teaching.check._result import _Unreadable
+from oscillators.teaching.check._evaluation import evaluate_at
+from oscillators.teaching.check._result import Unreadable
 
 __all__ = []
 
@@ -27,7 +27,7 @@ _ALIASES: dict[sp.Symbol, tuple[str, ...]] = {
 }
 
 
-def _names(*symbols: sp.Symbol) -> dict[str, sp.Symbol]:
+def answer_names(*symbols: sp.Symbol) -> dict[str, sp.Symbol]:
     return {alias: s for s in symbols for alias in _ALIASES[s]}
 
 
@@ -37,10 +37,10 @@ def _reading() -> Iterator[None]:
     try:
         yield
     except FormulaError as exc:
-        raise _Unreadable(str(exc)) from None
+        raise Unreadable(str(exc)) from None
 
 
-def _exact_constant(value: int | float) -> sp.Expr:
+def exact_constant(value: int | float) -> sp.Expr:
     with _reading():
         return exact_number(value)
 
@@ -88,92 +88,92 @@ def read_formula(text: str, variables: Sequence[str] = ()) -> sp.Expr:
     if not isinstance(text, str):
         raise ValueError(f"text must be a string, got {type(text).__name__}")
     try:
-        return _parse_text(text, _names(*(canon[v] for v in variables)), sequence=False)
-    except _Unreadable as exc:
+        return _parse_text(text, answer_names(*(canon[v] for v in variables)), sequence=False)
+    except Unreadable as exc:
         raise ValueError(f"could not read the formula: {exc}") from None
 
 
-_NUMBER_FORMAT = (
+NUMBER_FORMAT = (
     "Give a real number: a decimal, or an expression of numbers with + - * / ** and "
     "functions such as sqrt, log, cos or the constant pi."
 )
 
-_LIST_FORMAT = "Give a list of numbers, e.g. [x1, x2, x3] (decimals or expressions like sqrt(a))."
+LIST_FORMAT = "Give a list of numbers, e.g. [x1, x2, x3] (decimals or expressions like sqrt(a))."
 
 
-def _read_number(answer: Any) -> float:
+def read_number(answer: Any) -> float:
     if isinstance(answer, bool):
-        raise _Unreadable("True/False is not a number")
+        raise Unreadable("True/False is not a number")
     if isinstance(answer, str):
         expr = _parse_text(answer, {}, sequence=False)
     elif isinstance(answer, sp.Basic):
         if not isinstance(answer, sp.Expr) or answer.free_symbols:
-            raise _Unreadable("the expression contains symbols; give a number")
+            raise Unreadable("the expression contains symbols; give a number")
         expr = answer
     elif isinstance(answer, (int, float, np.integer, np.floating, Fraction)):
         return _require_float(float(answer))
     elif isinstance(answer, np.ndarray) and answer.ndim == 0:
-        return _read_number(answer.item())
+        return read_number(answer.item())
     else:
-        raise _Unreadable(f"a {type(answer).__name__} is not a number")
+        raise Unreadable(f"a {type(answer).__name__} is not a number")
     try:
-        value = _evaluate(expr, {})
+        value = evaluate_at(expr, {})
     except (TypeError, ValueError, OverflowError, ZeroDivisionError):
-        raise _Unreadable("this does not evaluate to a number") from None
+        raise Unreadable("this does not evaluate to a number") from None
     if abs(value.imag) > 1e-12 * max(1.0, abs(value.real)):
-        raise _Unreadable("this is not a real number")
+        raise Unreadable("this is not a real number")
     return _require_float(value.real)
 
 
 def _require_float(value: float) -> float:
     if not math.isfinite(value):
-        raise _Unreadable("the number is not finite")
+        raise Unreadable("the number is not finite")
     return value
 
 
-def _read_sequence(answer: Any) -> list[float]:
+def read_sequence(answer: Any) -> list[float]:
     if isinstance(answer, str):
         items = _parse_text(answer, {}, sequence=True)
         if not isinstance(items, list):
             items = [items]
     elif isinstance(answer, np.ndarray):
         if answer.ndim != 1:
-            raise _Unreadable("give a flat list of numbers")
+            raise Unreadable("give a flat list of numbers")
         items = list(answer)
     elif isinstance(answer, (list, tuple)):
         items = list(answer)
     else:
-        raise _Unreadable("give a list of numbers, e.g. [x1, x2, x3]")
+        raise Unreadable("give a list of numbers, e.g. [x1, x2, x3]")
     if len(items) > 10_000:
-        raise _Unreadable("the list is too long")
-    return [_read_number(v) for v in items]
+        raise Unreadable("the list is too long")
+    return [read_number(v) for v in items]
 
 
-def _as_formula(answer: Any, names: Mapping[str, sp.Symbol]) -> sp.Expr:
+def as_formula(answer: Any, names: Mapping[str, sp.Symbol]) -> sp.Expr:
     """A formula answer: text (whitelist), a SymPy expression (symbols matched by name) or
     a plain number."""
     if isinstance(answer, str):
         return _parse_text(answer, names, sequence=False)
     if isinstance(answer, bool):
-        raise _Unreadable("True/False is not a formula")
+        raise Unreadable("True/False is not a formula")
     if isinstance(answer, Fraction):
         return sp.Rational(answer.numerator, answer.denominator)
     if isinstance(answer, (int, np.integer)):
-        return _exact_constant(int(answer))
+        return exact_constant(int(answer))
     if isinstance(answer, (float, np.floating)):
-        return _exact_constant(float(answer))
+        return exact_constant(float(answer))
     if isinstance(answer, sp.Expr):
         extra = sorted({s.name for s in answer.free_symbols} - set(names))
         if extra:
             allowed = ", ".join(sorted(names))
-            raise _Unreadable(f"unknown name(s) {', '.join(extra)} (allowed names: {allowed})")
+            raise Unreadable(f"unknown name(s) {', '.join(extra)} (allowed names: {allowed})")
         if answer.atoms(sp.core.function.AppliedUndef):
-            raise _Unreadable("the expression contains undefined functions")
+            raise Unreadable("the expression contains undefined functions")
         return _finite(answer.xreplace({s: names[s.name] for s in answer.free_symbols}))
-    raise _Unreadable(f"a {type(answer).__name__} is not a formula; type it as a string")
+    raise Unreadable(f"a {type(answer).__name__} is not a formula; type it as a string")
 
 
-def _canon(expr: sp.Expr) -> sp.Expr:
+def canonical(expr: sp.Expr) -> sp.Expr:
     """Re-express a package formula in this module's canonical symbols (matched by name)."""
     canon = {"epsilon": EPS, "eps": EPS, "a": A, "tau": TAU}
     return expr.xreplace({s: canon[s.name] for s in expr.free_symbols if s.name in canon})

@@ -10,7 +10,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from oscillators.teaching.check._result import _Unreadable
+from oscillators.teaching.check._result import Unreadable
 
 __all__ = []
 
@@ -42,8 +42,8 @@ _LARGEST_EXPONENT = 1e5  # e**(1e5): larger arguments of exp-like functions are 
 _LARGEST_PHASE = 1e30
 
 
-def _too_large() -> _Unreadable:
-    return _Unreadable("a value in the expression is too large to evaluate")
+def _too_large() -> Unreadable:
+    return Unreadable("a value in the expression is too large to evaluate")
 
 
 def _walk(e: sp.Expr, subs: Mapping[sp.Symbol, Any]) -> Any:
@@ -85,19 +85,19 @@ def _walk(e: sp.Expr, subs: Mapping[sp.Symbol, Any]) -> Any:
     return mpmath.mpmathify(complex(e.evalf(30, subs=dict(subs))))
 
 
-def _evaluate(expr: sp.Expr, point: Mapping[sp.Symbol, Any]) -> complex:
+def evaluate_at(expr: sp.Expr, point: Mapping[sp.Symbol, Any]) -> complex:
     with mpmath.workdps(30):
         return complex(_walk(expr, {s: mpmath.mpf(str(v)) for s, v in point.items()}))
 
 
-def _same_function(
+def same_function(
     answer: sp.Expr, reference: sp.Expr, domains: Mapping[sp.Symbol, tuple[float, float]]
 ) -> bool:
     """Identity test at random points with 30-digit arithmetic (agreement to 1e-15)."""
     for point in _sample_points(domains):
-        ref = _evaluate(reference, point)
+        ref = evaluate_at(reference, point)
         try:
-            got = _evaluate(answer, point)
+            got = evaluate_at(answer, point)
         except (TypeError, ValueError, OverflowError, ZeroDivisionError):
             return False
         if not (math.isfinite(got.real) and math.isfinite(got.imag)):

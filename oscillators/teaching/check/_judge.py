@@ -7,16 +7,16 @@ import math
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from oscillators.teaching.check._answers import _read_number, _read_sequence
+from oscillators.teaching.check._answers import read_number, read_sequence
 from oscillators.teaching.check._result import (
-    _NO_ANSWER,
+    NO_ANSWER,
     CheckResult,
-    _correct,
-    _no_answer,
-    _tol_text,
-    _Unreadable,
-    _unreadable,
-    _wrong,
+    Unreadable,
+    correct_result,
+    is_no_answer,
+    tolerance_text,
+    unreadable_result,
+    wrong_result,
 )
 
 __all__ = []
@@ -25,21 +25,21 @@ def _close(value: float, target: float, rtol: float, atol: float = 0.0) -> bool:
     return abs(value - target) <= max(rtol * abs(target), atol)
 
 
-def _guarded(judge: Callable[..., CheckResult]) -> Callable[..., CheckResult]:
+def guarded(judge: Callable[..., CheckResult]) -> Callable[..., CheckResult]:
     """Turn every problem with reading an answer into an 'unreadable' result."""
 
     @functools.wraps(judge)
     def run(answer: Any, *args: Any, fmt: str, **kwargs: Any) -> CheckResult:
-        if _no_answer(answer):
-            return _NO_ANSWER
+        if is_no_answer(answer):
+            return NO_ANSWER
         try:
             return judge(answer, *args, **kwargs)
-        except _Unreadable as exc:
-            return _unreadable(str(exc), fmt)
+        except Unreadable as exc:
+            return unreadable_result(str(exc), fmt)
         except RecursionError:
-            return _unreadable("the expression is too deeply nested", fmt)
+            return unreadable_result("the expression is too deeply nested", fmt)
         except Exception as exc:  # an answer must never crash the checker
-            return _unreadable(f"it raised {type(exc).__name__} when it was evaluated", fmt)
+            return unreadable_result(f"it raised {type(exc).__name__} when it was evaluated", fmt)
 
     return run
 
@@ -47,8 +47,8 @@ def _guarded(judge: Callable[..., CheckResult]) -> Callable[..., CheckResult]:
 Trap = tuple[float, str]
 
 
-@_guarded
-def _number(
+@guarded
+def judge_number(
     answer: Any,
     reference: float,
     *,
@@ -57,40 +57,40 @@ def _number(
     atol: float = 0.0,
     traps: Sequence[Trap] = (),
 ) -> CheckResult:
-    value = _read_number(answer)
+    value = read_number(answer)
     if _close(value, reference, rtol, atol):
-        return _correct(f"Correct: {value:.8g} agrees with the computed reference within a "
-                        f"relative tolerance of {_tol_text(rtol)}.")
+        return correct_result(f"Correct: {value:.8g} agrees with the computed reference within a "
+                              f"relative tolerance of {tolerance_text(rtol)}.")
     for trap, trap_hint in traps:
         if math.isfinite(trap) and _close(value, trap, rtol, atol):
-            return _wrong(trap_hint)
+            return wrong_result(trap_hint)
     if reference != 0 and _close(-value, reference, rtol, atol):
-        return _wrong("Check the sign of your answer. " + hint)
+        return wrong_result("Check the sign of your answer. " + hint)
     if reference != 0 and abs(value - reference) <= 0.01 * abs(reference):
-        return _wrong(
+        return wrong_result(
             "You are within one percent, but not within the tolerance: keep more "
             "significant digits (and, for a numerical result, tighten the accuracy).",
-            f"Not correct to a relative tolerance of {_tol_text(rtol)}.",
+            f"Not correct to a relative tolerance of {tolerance_text(rtol)}.",
         )
-    return _wrong(hint, f"Not correct (relative tolerance {_tol_text(rtol)}).")
+    return wrong_result(hint, f"Not correct (relative tolerance {tolerance_text(rtol)}).")
 
 
-@_guarded
-def _integer(answer: Any, reference: int, *, hint: str) -> CheckResult:
-    value = _read_number(answer)
+@guarded
+def judge_integer(answer: Any, reference: int, *, hint: str) -> CheckResult:
+    value = read_number(answer)
     if value != round(value):
-        raise _Unreadable("give a whole number")
+        raise Unreadable("give a whole number")
     if round(value) == reference:
-        return _correct(f"Correct: {round(value)}.")
-    return _wrong(hint)
+        return correct_result(f"Correct: {round(value)}.")
+    return wrong_result(hint)
 
 
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
              "ninth", "tenth", "eleventh", "twelfth")
 
 
-@_guarded
-def _sequence(
+@guarded
+def judge_sequence(
     answer: Any,
     reference: Sequence[float],
     *,
@@ -99,7 +99,7 @@ def _sequence(
     lead_optional: bool = True,
     tail_hint: str = "",
 ) -> CheckResult:
-    values = _read_sequence(answer)
+    values = read_sequence(answer)
     ref = [float(r) for r in reference]
     scale = max([abs(r) for r in ref] + [1e-300])
     atol = rtol * scale
@@ -108,23 +108,23 @@ def _sequence(
         if len(values) == len(cand) and all(
             _close(v, r, rtol, atol) for v, r in zip(values, cand, strict=True)
         ):
-            return _correct(f"Correct: all {len(values)} values agree within a tolerance of "
-                            f"{_tol_text(rtol)} (relative to the largest).")
+            return correct_result(f"Correct: all {len(values)} values agree within a tolerance of "
+                                  f"{tolerance_text(rtol)} (relative to the largest).")
     if tail_hint:
         for cand in candidates:
             short = cand[:-1]
             if short and len(values) == len(short) and all(
                 _close(v, r, rtol, atol) for v, r in zip(values, short, strict=True)
             ):
-                return _wrong(tail_hint)
+                return wrong_result(tail_hint)
     best = max(candidates, key=lambda c: _matching_prefix(values, c, rtol, atol))
     k = _matching_prefix(values, best, rtol, atol)
     if k == len(values) or k == len(best):
-        return _wrong("The values you give are right as far as they go, but the number of "
-                      "entries does not match. " + hint)
+        return wrong_result("The values you give are right as far as they go, but the number of "
+                            "entries does not match. " + hint)
     where = f"the {_ORDINALS[k]} value" if k < len(_ORDINALS) else "a later value"
     before = "" if k == 0 else " (the ones before it are right)"
-    return _wrong(f"Check {where} of your list{before}. " + hint)
+    return wrong_result(f"Check {where} of your list{before}. " + hint)
 
 
 def _matching_prefix(values: Sequence[float], ref: Sequence[float], rtol: float,
@@ -137,19 +137,20 @@ def _matching_prefix(values: Sequence[float], ref: Sequence[float], rtol: float,
     return k
 
 
-@_guarded
-def _unordered(answer: Any, reference: Sequence[float], *, rtol: float, hint: str) -> CheckResult:
-    values = sorted(_read_sequence(answer))
+@guarded
+def judge_unordered(answer: Any, reference: Sequence[float], *, rtol: float,
+                    hint: str) -> CheckResult:
+    values = sorted(read_sequence(answer))
     ref = sorted(float(r) for r in reference)
     atol = rtol * max(abs(r) for r in ref)
     if len(values) == len(ref) and all(
         _close(v, r, rtol, atol) for v, r in zip(values, ref, strict=True)
     ):
-        return _correct(f"Correct: the {len(values)} values agree within a tolerance of "
-                        f"{_tol_text(rtol)} (in any order).")
+        return correct_result(f"Correct: the {len(values)} values agree within a tolerance of "
+                              f"{tolerance_text(rtol)} (in any order).")
     if len(values) != len(ref):
-        return _wrong("The number of values does not match. " + hint)
+        return wrong_result("The number of values does not match. " + hint)
     right = sum(any(_close(v, r, rtol, atol) for r in ref) for v in values)
     if right:
-        return _wrong("Some of your values are right, but not all. " + hint)
-    return _wrong(hint)
+        return wrong_result("Some of your values are right, but not all. " + hint)
+    return wrong_result(hint)

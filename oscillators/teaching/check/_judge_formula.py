@@ -8,15 +8,15 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from oscillators.teaching.check._answers import _as_formula, _read_number
-from oscillators.teaching.check._evaluation import _evaluate, _same_function
-from oscillators.teaching.check._judge import _guarded
-from oscillators.teaching.check._result import CheckResult, _correct, _Unreadable, _wrong
+from oscillators.teaching.check._answers import as_formula, read_number
+from oscillators.teaching.check._evaluation import evaluate_at, same_function
+from oscillators.teaching.check._judge import guarded
+from oscillators.teaching.check._result import CheckResult, Unreadable, correct_result, wrong_result
 
 __all__ = []
 
-@_guarded
-def _formula(
+@guarded
+def judge_formula(
     answer: Any,
     reference: sp.Expr,
     *,
@@ -25,18 +25,18 @@ def _formula(
     hint: str,
     traps: Sequence[tuple[sp.Expr, str]] = (),
 ) -> CheckResult:
-    expr = _as_formula(answer, names)
-    if _same_function(expr, reference, domains):
-        return _correct(f"Correct: {sp.sstr(expr)} is identical to the computed reference "
-                        "(checked exactly).")
+    expr = as_formula(answer, names)
+    if same_function(expr, reference, domains):
+        return correct_result(f"Correct: {sp.sstr(expr)} is identical to the computed reference "
+                              "(checked exactly).")
     for trap, trap_hint in traps:
-        if _same_function(expr, trap, domains):
-            return _wrong(trap_hint)
-    return _wrong(hint)
+        if same_function(expr, trap, domains):
+            return wrong_result(trap_hint)
+    return wrong_result(hint)
 
 
-@_guarded
-def _function(
+@guarded
+def judge_function(
     answer: Any,
     reference: Callable[[np.ndarray], np.ndarray] | sp.Expr,
     *,
@@ -54,31 +54,31 @@ def _function(
     else:
         ref_vals = np.asarray(reference(points), float)
     if callable(answer) and not isinstance(answer, sp.Basic):
-        got = np.array([_read_number(answer(float(p))) for p in points])
+        got = np.array([read_number(answer(float(p))) for p in points])
         return _compare_values(got, ref_vals, 1e-8, hint, up_to_constant, "at sample points")
-    expr = _as_formula(answer, names)
+    expr = as_formula(answer, names)
     if isinstance(reference, sp.Expr) and not up_to_constant:
-        if _same_function(expr, reference, {symbol: domain}):
-            return _correct(f"Correct: {sp.sstr(expr)} is identical to the computed reference "
-                            "(checked exactly).")
-        return _wrong(hint)
-    got = np.array([_evaluate(expr, {symbol: sp.Float(p, 30)}).real for p in points])
+        if same_function(expr, reference, {symbol: domain}):
+            return correct_result(f"Correct: {sp.sstr(expr)} is identical to the computed "
+                                  "reference (checked exactly).")
+        return wrong_result(hint)
+    got = np.array([evaluate_at(expr, {symbol: sp.Float(p, 30)}).real for p in points])
     res = _compare_values(got, ref_vals, 1e-12, hint, up_to_constant, "exactly")
     if res.correct:
-        return _correct(f"Correct: {sp.sstr(expr)} matches the computed reference"
-                        + (" up to an additive constant." if up_to_constant else "."))
+        return correct_result(f"Correct: {sp.sstr(expr)} matches the computed reference"
+                              + (" up to an additive constant." if up_to_constant else "."))
     return res
 
 
 def _compare_values(got: np.ndarray, ref: np.ndarray, rtol: float, hint: str,
                     up_to_constant: bool, how: str) -> CheckResult:
     if not np.all(np.isfinite(got)):
-        raise _Unreadable("the function gives non-finite values")
+        raise Unreadable("the function gives non-finite values")
     diff = got - ref
     if up_to_constant:
         diff = diff - diff[0]
     if np.max(np.abs(diff)) <= rtol * max(1.0, float(np.max(np.abs(ref)))):
         extra = " up to an additive constant" if up_to_constant else ""
-        return _correct(f"Correct: your function agrees with the computed reference{extra} "
-                        f"({how}).")
-    return _wrong(hint)
+        return correct_result(f"Correct: your function agrees with the computed reference{extra} "
+                              f"({how}).")
+    return wrong_result(hint)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from oscillators.teaching.check._judge import _guarded
-from oscillators.teaching.check._result import CheckResult, _correct, _Unreadable, _wrong
+from oscillators.teaching.check._judge import guarded
+from oscillators.teaching.check._result import CheckResult, Unreadable, correct_result, wrong_result
 
 __all__ = []
 
@@ -18,7 +18,7 @@ KIND_VOCABULARY = (
 
 def _read_kind(answer: Any) -> str:
     if not isinstance(answer, str) or len(answer) > 100:
-        raise _Unreadable("give the type as a short text")
+        raise Unreadable("give the type as a short text")
     text = re.sub(r"[^a-z ]", " ", answer.lower())
     words = [w for w in text.split() if w not in ("a", "an", "the", "point", "fixed", "is",
                                                   "asymptotically", "linearly", "equilibrium")]
@@ -26,7 +26,7 @@ def _read_kind(answer: Any) -> str:
             "attracting": "stable", "repelling": "unstable", "repulsive": "unstable"}
     words = [swap.get(w, w) for w in words]
     if words in (["stable"], ["unstable"]) or not words:
-        raise _Unreadable("say which kind of fixed point it is")
+        raise Unreadable("say which kind of fixed point it is")
     text = " ".join(words)
     if text in ("saddle", "centre", "degenerate"):
         return text
@@ -36,14 +36,14 @@ def _read_kind(answer: Any) -> str:
         return text
     if text in ("stable nodal", "unstable nodal"):
         return text.replace("nodal", "node")
-    raise _Unreadable("this is not a type of fixed point")
+    raise Unreadable("this is not a type of fixed point")
 
 
-@_guarded
-def _kind(answer: Any, reference: str, *, hint: str) -> CheckResult:
+@guarded
+def judge_kind(answer: Any, reference: str, *, hint: str) -> CheckResult:
     kind = _read_kind(answer)
     if kind == reference:
-        return _correct(f"Correct: {kind}.")
+        return correct_result(f"Correct: {kind}.")
     if kind in ("node", "focus"):
-        return _wrong("Say also whether it is stable or unstable. " + hint)
-    return _wrong(hint)
+        return wrong_result("Say also whether it is stable or unstable. " + hint)
+    return wrong_result(hint)

@@ -11,30 +11,30 @@ from oscillators.core import validate as val
 
 __all__ = []
 
-def _finite_param(name: str, value: Any) -> float:
+def finite_param(name: str, value: Any) -> float:
     if isinstance(value, bool):  # True is not a parameter value
         raise ValueError(f"{name} must be a finite real number, got {value!r}")
     return val.finite(name, value)
 
 
-def _positive_param(name: str, value: Any) -> float:
-    return val.positive(name, _finite_param(name, value))
+def positive_param(name: str, value: Any) -> float:
+    return val.positive(name, finite_param(name, value))
 
 
-def _rtol(rtol: Any) -> float:
-    out = _finite_param("rtol", rtol)
+def rtol_param(rtol: Any) -> float:
+    out = finite_param("rtol", rtol)
     if not 0 < out < 1:
         raise ValueError(f"rtol must lie in (0, 1), got {rtol!r}")
     return out
 
 
-def _int_param(name: str, value: Any, low: int) -> int:
+def int_param(name: str, value: Any, low: int) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
         raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
     return int(value)
 
 
-def _text_param(name: str, value: Any) -> str:
+def text_param(name: str, value: Any) -> str:
     if not isinstance(value, (str, sp.Basic)):
         raise ValueError(f"{name} must be a formula string or a SymPy expression, got {value!r}")
     return value if isinstance(value, str) else sp.sstr(value)

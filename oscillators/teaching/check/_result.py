@@ -48,23 +48,23 @@ class CheckResult:
         return text + (f"\nHint: {self.hint}" if self.hint else "")
 
 
-class _Unreadable(Exception):
+class Unreadable(Exception):
     """The answer could not be read (the text says why)."""
 
 
-def _correct(message: str) -> CheckResult:
+def correct_result(message: str) -> CheckResult:
     return CheckResult(True, message, "", "correct")
 
 
-def _wrong(hint: str, message: str = "Not correct.") -> CheckResult:
+def wrong_result(hint: str, message: str = "Not correct.") -> CheckResult:
     return CheckResult(False, message, hint, "wrong")
 
 
-def _unreadable(reason: str, hint: str) -> CheckResult:
+def unreadable_result(reason: str, hint: str) -> CheckResult:
     return CheckResult(False, f"Could not read your answer: {reason}.", hint, "unreadable")
 
 
-_NO_ANSWER = CheckResult(
+NO_ANSWER = CheckResult(
     False,
     "No answer yet: replace None by your answer in the cell above, run it, then run this "
     "cell again.",
@@ -73,13 +73,13 @@ _NO_ANSWER = CheckResult(
 )
 
 
-def _no_answer(answer: Any) -> bool:
+def is_no_answer(answer: Any) -> bool:
     if answer is None or answer is Ellipsis:
         return True
     return isinstance(answer, str) and answer.strip() in ("", "...")
 
 
-def _tol_text(rtol: float) -> str:
+def tolerance_text(rtol: float) -> str:
     """A tolerance in words-and-superscripts (no bare digits that could look like answers)."""
     exponent = math.log10(rtol)
     if abs(exponent - round(exponent)) < 1e-9:

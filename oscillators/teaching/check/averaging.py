@@ -8,10 +8,10 @@ from typing import Any
 
 import sympy as sp
 
-from oscillators.teaching.check._answers import _LIST_FORMAT, _NUMBER_FORMAT, A, _canon
-from oscillators.teaching.check._judge import _number, _sequence
-from oscillators.teaching.check._judge_formula import _function
-from oscillators.teaching.check._params import _int_param, _positive_param, _rtol, _text_param
+from oscillators.teaching.check._answers import LIST_FORMAT, NUMBER_FORMAT, A, canonical
+from oscillators.teaching.check._judge import judge_number, judge_sequence
+from oscillators.teaching.check._judge_formula import judge_function
+from oscillators.teaching.check._params import int_param, positive_param, rtol_param, text_param
 from oscillators.teaching.check._result import CheckResult
 
 __all__ = []
@@ -24,7 +24,7 @@ def _averaged(f: str) -> Any:
 
 
 def _cycles(f: str, needed: int) -> list[Any]:
-    result = _averaged(_text_param("f", f))
+    result = _averaged(text_param("f", f))
     a_max = 12.0
     while True:
         found = result.find_cycles(a_max=a_max, samples=int(50 * a_max))
@@ -46,15 +46,15 @@ _AVG_HINT = ("Average over one period with x = a cos τ, ẋ = −a sin τ: "
 
 
 def _a_eta_check(answer: Any, f: str, hint: str) -> CheckResult:
-    result = _averaged(_text_param("f", f))
+    result = _averaged(text_param("f", f))
     names = {"a": A}
     if result.closed_form:
-        reference: Any = _canon(sp.sympify(result.a_eta)).xreplace({result.symbol: A})
+        reference: Any = canonical(sp.sympify(result.a_eta)).xreplace({result.symbol: A})
     else:
         reference = result.a_eta_at
-    return _function(answer, reference, symbol=A, names=names, domain=(0.2, 9.0), hint=hint,
-                     fmt="Give a formula in a as a string, e.g. \"a*(1 - a**2)\", or a "
-                         "Python function of a.")
+    return judge_function(answer, reference, symbol=A, names=names, domain=(0.2, 9.0), hint=hint,
+                          fmt="Give a formula in a as a string, e.g. \"a*(1 - a**2)\", or a "
+                              "Python function of a.")
 
 
 def exercise_5_8_a_eta(answer: Any, f: str = "sin(v)") -> CheckResult:
@@ -90,11 +90,11 @@ def exercise_5_8_cycle_amplitudes(answer: Any, f: str = "sin(v)", count: int = 2
     >>> exercise_5_8_cycle_amplitudes(list(z[:2])).correct
     False
     """
-    count, rtol = _int_param("count", count, 1), _rtol(rtol)
-    ref = _stable_amplitudes(_text_param("f", f), count)
+    count, rtol = int_param("count", count, 1), rtol_param(rtol)
+    ref = _stable_amplitudes(text_param("f", f), count)
     hint = ("Only zeros where a_η goes from positive to negative attract nearby amplitudes; "
             "the zeros in between are unstable cycles. " + _AVG_HINT)
-    return _sequence(answer, ref, rtol=rtol, hint=hint, lead_optional=False, fmt=_LIST_FORMAT)
+    return judge_sequence(answer, ref, rtol=rtol, hint=hint, lead_optional=False, fmt=LIST_FORMAT)
 
 
 def exercise_5_8_unstable_amplitude(answer: Any, f: str = "sin(v)", *,
@@ -108,21 +108,21 @@ def exercise_5_8_unstable_amplitude(answer: Any, f: str = "sin(v)", *,
     >>> exercise_5_8_unstable_amplitude(7.0156).correct
     True
     """
-    rtol = _rtol(rtol)
-    cycles = _cycles(_text_param("f", f), 2)
+    rtol = rtol_param(rtol)
+    cycles = _cycles(text_param("f", f), 2)
     stable = [c.amplitude for c in cycles if c.stable][:2]
     between = [c.amplitude for c in cycles if not c.stable and stable[0] < c.amplitude < stable[1]]
     if not between:
         raise ValueError(f"f = {f!r} has no unstable cycle between its first two stable ones")
     hint = "Between two attracting amplitudes there is a repelling one: a zero of a_η " \
            "where it changes sign from negative to positive."
-    return _number(answer, between[0], rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, between[0], rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 def _amplitude_check(answer: Any, f: str, rtol: float, hint: str) -> CheckResult:
-    rtol = _rtol(rtol)
-    ref = _stable_amplitudes(_text_param("f", f), 1)[0]
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    rtol = rtol_param(rtol)
+    ref = _stable_amplitudes(text_param("f", f), 1)[0]
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 def exercise_5_9_a_eta(answer: Any, f: str = "(1 - v**2/3)*v") -> CheckResult:
@@ -190,13 +190,13 @@ def exercise_5_10_period(answer: Any, f: str = "(1 - abs(x))*v", mu: float = 0.1
     >>> exercise_5_10_period(2 * math.pi).correct
     True
     """
-    mu, rtol = _positive_param("mu", mu), _rtol(rtol)
-    f = _text_param("f", f)
+    mu, rtol = positive_param("mu", mu), rtol_param(rtol)
+    f = text_param("f", f)
     amp = _stable_amplitudes(f, 1)[0]
     ref = 2 * math.pi / float(_averaged(f).frequency_at(amp, mu))
     hint = ("The frequency correction is the average of f(a cos τ, −a sin τ) cos τ; compute "
             "it and convert the frequency into a period.")
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 def exercise_5_11_a_eta(answer: Any, f: str = "(1 - x**4)*v") -> CheckResult:

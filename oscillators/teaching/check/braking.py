@@ -6,9 +6,9 @@ import functools
 import math
 from typing import Any
 
-from oscillators.teaching.check._answers import _LIST_FORMAT, _NUMBER_FORMAT
-from oscillators.teaching.check._judge import _integer, _number, _sequence
-from oscillators.teaching.check._params import _finite_param, _positive_param, _rtol
+from oscillators.teaching.check._answers import LIST_FORMAT, NUMBER_FORMAT
+from oscillators.teaching.check._judge import judge_integer, judge_number, judge_sequence
+from oscillators.teaching.check._params import finite_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
 
 __all__ = []
@@ -39,8 +39,8 @@ def _braking_sequence(k: float, f: float, w: float, x0: float) -> tuple[float, .
 
 
 def _braking_params(k: Any, f: Any, half_width: Any, x0: Any) -> tuple[float, ...]:
-    k, f = _positive_param("k", k), _positive_param("f", f)
-    w, x0 = _positive_param("half_width", half_width), _finite_param("x0", x0)
+    k, f = positive_param("k", k), positive_param("f", f)
+    w, x0 = positive_param("half_width", half_width), finite_param("x0", x0)
     return k, f, w, x0
 
 
@@ -68,11 +68,11 @@ def exercise_5_5_turning_points(answer: Any, k: float = 2.0, f: float = 1.0,
     True
     """
     k, f, w, x0 = _braking_params(k, f, half_width, x0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _braking_sequence(k, f, w, x0)
     tail = ("The point where the mass finally stays is also a point of rest: end your list "
             "with it.")
-    return _sequence(answer, ref, rtol=rtol, hint=_BRAKE_HINT, tail_hint=tail, fmt=_LIST_FORMAT)
+    return judge_sequence(answer, ref, rtol=rtol, hint=_BRAKE_HINT, tail_hint=tail, fmt=LIST_FORMAT)
 
 
 def exercise_5_5_energies(answer: Any, k: float = 2.0, f: float = 1.0,
@@ -86,10 +86,10 @@ def exercise_5_5_energies(answer: Any, k: float = 2.0, f: float = 1.0,
     True
     """
     k, f, w, x0 = _braking_params(k, f, half_width, x0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = [0.5 * k * x * x for x in _braking_sequence(k, f, w, x0)]
     tail = "End the list with the energy at the point where the mass stays."
-    return _sequence(answer, ref, rtol=rtol, hint=_BRAKE_HINT, tail_hint=tail, fmt=_LIST_FORMAT)
+    return judge_sequence(answer, ref, rtol=rtol, hint=_BRAKE_HINT, tail_hint=tail, fmt=LIST_FORMAT)
 
 
 def exercise_5_5_half_vibrations(answer: Any, k: float = 2.0, f: float = 1.0,
@@ -105,7 +105,7 @@ def exercise_5_5_half_vibrations(answer: Any, k: float = 2.0, f: float = 1.0,
     ref = len(_braking_sequence(k, f, w, x0)) - 1
     hint = ("Count the swings from one point of rest to the next, the last one ending where "
             "the mass stays. " + _BRAKE_HINT)
-    return _integer(answer, ref, hint=hint, fmt="Give a whole number.")
+    return judge_integer(answer, ref, hint=hint, fmt="Give a whole number.")
 
 
 def exercise_5_5_sticky_half_width(answer: Any, k: float = 2.0, f: float = 1.0,
@@ -122,11 +122,11 @@ def exercise_5_5_sticky_half_width(answer: Any, k: float = 2.0, f: float = 1.0,
     True
     """
     k, f, w, _ = _braking_params(k, f, half_width, 0.0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _sticky_edge(k, f, w)
     hint = ("A mass at rest stays at rest if the braking force can hold the spring force "
             "there, and only inside the zone where the brake acts.")
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 def _sticky_edge(k: float, f: float, w: float) -> float:

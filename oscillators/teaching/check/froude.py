@@ -5,10 +5,10 @@ from __future__ import annotations
 import functools
 from typing import Any
 
-from oscillators.teaching.check._answers import _NUMBER_FORMAT
-from oscillators.teaching.check._judge import _number
-from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, _kind
-from oscillators.teaching.check._params import _finite_param, _positive_param, _rtol
+from oscillators.teaching.check._answers import NUMBER_FORMAT
+from oscillators.teaching.check._judge import judge_number
+from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, judge_kind
+from oscillators.teaching.check._params import finite_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
 
 __all__ = []
@@ -20,8 +20,8 @@ def _froude(v0: float, delta: float, omega0: float, r0: float) -> Any:
 
 
 def _froude_params(v0: Any, delta: Any, omega0: Any) -> tuple[float, float, float]:
-    v0, omega0 = _positive_param("v0", v0), _positive_param("omega0", omega0)
-    delta = _finite_param("delta", delta)
+    v0, omega0 = positive_param("v0", v0), positive_param("omega0", omega0)
+    delta = finite_param("delta", delta)
     if delta < 0:
         raise ValueError(f"delta must be >= 0, got {delta!r}")
     return v0, delta, omega0
@@ -40,11 +40,11 @@ def exercise_5_7_fixed_point_angle(answer: Any, v0: float = 0.5, delta: float = 
     True
     """
     v0, delta, omega0 = _froude_params(v0, delta, omega0)
-    r0, rtol = _positive_param("r0", r0), _rtol(rtol)
+    r0, rtol = positive_param("r0", r0), rtol_param(rtol)
     ref = float(_froude(v0, delta, omega0, r0).fixed_point().x)
     hint = ("At rest the shaft still slips under the pendulum at the relative speed −v0: the "
             "friction moment m_r(−v0) balances the gravity moment ω0² sin φ.")
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 def exercise_5_7_fixed_point_type(answer: Any, v0: float = 0.5, delta: float = 0.01,
@@ -59,11 +59,11 @@ def exercise_5_7_fixed_point_type(answer: Any, v0: float = 0.5, delta: float = 0
     True
     """
     v0, delta, omega0 = _froude_params(v0, delta, omega0)
-    r0 = _positive_param("r0", r0)
+    r0 = positive_param("r0", r0)
     ref = _froude(v0, delta, omega0, r0).fixed_point().kind
     hint = ("Linearise the friction moment about −v0: its slope acts as negative damping; "
             "compare it with 2δ and look at the characteristic equation.")
-    return _kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
+    return judge_kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
 
 
 @functools.lru_cache(maxsize=32)
@@ -100,9 +100,9 @@ def exercise_5_7_detachment_threshold(answer: Any, v0: float = 0.5, delta: float
     True
     """
     v0, delta, omega0 = _froude_params(v0, delta, omega0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _detachment_threshold(v0, delta, omega0)
     hint = ("While the pendulum sticks it turns with the shaft; it can leave only where the "
             "largest friction moment the contact can give is balanced by gravity and damping, "
             "and sin φ cannot exceed its largest value.")
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)

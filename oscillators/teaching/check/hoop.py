@@ -6,11 +6,11 @@ import functools
 import math
 from typing import Any
 
-from oscillators.teaching.check._answers import _NUMBER_FORMAT, THETA, _exact_constant, _names
-from oscillators.teaching.check._judge import _number
-from oscillators.teaching.check._judge_formula import _function
-from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, _kind
-from oscillators.teaching.check._params import _finite_param, _positive_param, _rtol
+from oscillators.teaching.check._answers import NUMBER_FORMAT, THETA, answer_names, exact_constant
+from oscillators.teaching.check._judge import judge_number
+from oscillators.teaching.check._judge_formula import judge_function
+from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, judge_kind
+from oscillators.teaching.check._params import finite_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
 
 __all__ = []
@@ -50,7 +50,7 @@ def exercise_5_1_equilibrium_angle(answer: Any, omega: float = 2.0, *,
     >>> exercise_5_1_equilibrium_angle(math.acos(1 / 2)).hint[:24]
     'That is the textbook’s p'
     """
-    omega, rtol = _positive_param("omega", omega), _rtol(rtol)
+    omega, rtol = positive_param("omega", omega), rtol_param(rtol)
     ref = _hoop_angle(omega)
     traps = [
         (math.acos(1 / omega), "That is the textbook’s printed value, which is an erratum: "
@@ -60,7 +60,7 @@ def exercise_5_1_equilibrium_angle(answer: Any, omega: float = 2.0, *,
     ]
     hint = ("Equilibria are the zeros of the angular acceleration (or of the derivative of "
             "the modified potential Ũ); factor out sin θ and solve what remains for cos θ.")
-    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=NUMBER_FORMAT)
 
 
 def exercise_5_1_bifurcation_omega(answer: Any, *, rtol: float = 1e-4) -> CheckResult:
@@ -75,11 +75,11 @@ def exercise_5_1_bifurcation_omega(answer: Any, *, rtol: float = 1e-4) -> CheckR
     >>> exercise_5_1_bifurcation_omega("1").correct, exercise_5_1_bifurcation_omega(2).correct
     (True, False)
     """
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _hoop_bifurcation()
     hint = ("Look at the bottom θ = 0: for which ω does it stop being a minimum of the "
             "modified potential (where does the second derivative of Ũ change sign)?")
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 @functools.lru_cache(maxsize=1)
@@ -112,13 +112,13 @@ def exercise_5_1_equilibrium_type(answer: Any, omega: float = 2.0,
     from oscillators.analysis.fixed_points import linearise
     from oscillators.models.conservative import rotating_hoop
 
-    omega = _finite_param("omega", omega)
+    omega = finite_param("omega", omega)
     if omega < 0:
         raise ValueError(f"omega must be >= 0, got {omega!r}")
     if theta == "off-axis":
         th = _hoop_angle(omega)
     else:
-        th = _finite_param("theta", theta)
+        th = finite_param("theta", theta)
         system = rotating_hoop(omega)
         if abs(float(system.accel(th, 0.0))) > 1e-9:
             raise ValueError(f"theta = {theta!r} is not an equilibrium of the hoop for "
@@ -126,7 +126,7 @@ def exercise_5_1_equilibrium_type(answer: Any, omega: float = 2.0,
     ref = linearise(rotating_hoop(omega), th).kind
     hint = ("Linearise about the equilibrium: the sign of the stiffness, the second derivative "
             "of Ũ there, decides the type in a conservative system.")
-    return _kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
+    return judge_kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
 
 
 def exercise_5_1_potential(answer: Any, omega: float = 2.0) -> CheckResult:
@@ -145,13 +145,13 @@ def exercise_5_1_potential(answer: Any, omega: float = 2.0) -> CheckResult:
     """
     from oscillators.models.conservative import rotating_hoop
 
-    omega = _finite_param("omega", omega)
+    omega = finite_param("omega", omega)
     if omega < 0:
         raise ValueError(f"omega must be >= 0, got {omega!r}")
     system = rotating_hoop(omega)
-    names = {**_names(THETA), "omega": _exact_constant(omega), "ω": _exact_constant(omega)}
+    names = {**answer_names(THETA), "omega": exact_constant(omega), "ω": exact_constant(omega)}
     hint = ("Write the kinetic energy relative to the rotating hoop and move the term of the "
             "spin (the centrifugal energy) to the potential side; measure θ from the bottom.")
-    return _function(answer, system.potential, symbol=THETA, names=names,
-                     domain=(-3.0, 3.0), hint=hint, up_to_constant=True,
-                     fmt="Give a formula in theta, e.g. \"cos(theta) - sin(theta)**2\".")
+    return judge_function(answer, system.potential, symbol=THETA, names=names,
+                          domain=(-3.0, 3.0), hint=hint, up_to_constant=True,
+                          fmt="Give a formula in theta, e.g. \"cos(theta) - sin(theta)**2\".")

@@ -10,12 +10,12 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from oscillators.teaching.check._answers import _NUMBER_FORMAT, DELTA, _as_formula, _names
-from oscillators.teaching.check._evaluation import _evaluate
-from oscillators.teaching.check._judge import _guarded, _number, _unordered
-from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, _kind
-from oscillators.teaching.check._params import _positive_param, _rtol
-from oscillators.teaching.check._result import CheckResult, _correct, _Unreadable, _wrong
+from oscillators.teaching.check._answers import DELTA, NUMBER_FORMAT, answer_names, as_formula
+from oscillators.teaching.check._evaluation import evaluate_at
+from oscillators.teaching.check._judge import guarded, judge_number, judge_unordered
+from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, judge_kind
+from oscillators.teaching.check._params import positive_param, rtol_param
+from oscillators.teaching.check._result import CheckResult, Unreadable, correct_result, wrong_result
 
 __all__ = []
 
@@ -39,13 +39,13 @@ def exercise_5_4_fixed_point_type(answer: Any, delta: float = 0.5, n: int = 0) -
     >>> exercise_5_4_fixed_point_type("stable spiral", delta=2.0).correct
     False
     """
-    delta = _positive_param("delta", delta)
+    delta = positive_param("delta", delta)
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
         raise ValueError(f"n must be an integer, got {n!r}")
     ref = _pendulum_point(delta, int(n)).kind
     hint = ("Linearise about the point, write the characteristic equation of the linear "
             "oscillator and look at the signs of its roots, and whether they are real.")
-    return _kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
+    return judge_kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
 
 
 def exercise_5_4_saddle_eigenvalues(answer: Any, delta: float = 0.5, *,
@@ -65,8 +65,8 @@ def exercise_5_4_saddle_eigenvalues(answer: Any, delta: float = 0.5, *,
     ...                                  "-delta - sqrt(delta**2 + 1)"]).correct
     True
     """
-    delta = _positive_param("delta", delta)
-    rtol = _rtol(rtol)
+    delta = positive_param("delta", delta)
+    rtol = rtol_param(rtol)
     hint = ("Put φ = π + u and linearise: sin(π + u) ≈ −u, which gives a characteristic "
             "equation with one positive and one negative root.")
     if isinstance(answer, (list, tuple)) and any(
@@ -76,25 +76,25 @@ def exercise_5_4_saddle_eigenvalues(answer: Any, delta: float = 0.5, *,
     ):
         return _eigen_formulas(answer, hint=hint, fmt=_EIGEN_FORMAT)
     ref = sorted(float(v.real) for v in _pendulum_point(delta, 1).eigenvalues)
-    return _unordered(answer, ref, rtol=rtol, hint=hint, fmt=_EIGEN_FORMAT)
+    return judge_unordered(answer, ref, rtol=rtol, hint=hint, fmt=_EIGEN_FORMAT)
 
 
 _EIGEN_FORMAT = ("Give the two eigenvalues as a list, [lambda1, lambda2]: numbers, or formula "
                  "strings in delta.")
 
 
-@_guarded
+@guarded
 def _eigen_formulas(answer: Any, *, hint: str) -> CheckResult:
     if len(answer) != 2:
-        raise _Unreadable("give exactly two eigenvalues")
-    exprs = [_as_formula(v, _names(DELTA)) for v in answer]
+        raise Unreadable("give exactly two eigenvalues")
+    exprs = [as_formula(v, answer_names(DELTA)) for v in answer]
     for d in (0.3, 0.8, 1.7, 3.1):
         ref = sorted(float(v.real) for v in _pendulum_point(d, 1).eigenvalues)
-        got = sorted(_evaluate(e, {DELTA: sp.Float(d, 30)}).real for e in exprs)
+        got = sorted(evaluate_at(e, {DELTA: sp.Float(d, 30)}).real for e in exprs)
         if any(abs(g - r) > 1e-9 * max(1.0, abs(r)) for g, r in zip(got, ref, strict=True)):
-            return _wrong(hint)
-    return _correct("Correct: both formulas give the eigenvalues at the saddle for every δ "
-                    "tested.")
+            return wrong_result(hint)
+    return correct_result("Correct: both formulas give the eigenvalues at the saddle for every δ "
+                          "tested.")
 
 
 @functools.lru_cache(maxsize=1)
@@ -122,7 +122,7 @@ def exercise_5_4_critical_delta(answer: Any, *, rtol: float = 1e-4) -> CheckResu
     >>> exercise_5_4_critical_delta(1.0).correct
     True
     """
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     hint = ("The linearisation at the bottom is a damped linear oscillator: when do the roots "
             "of its characteristic equation stop being complex?")
-    return _number(answer, _critical_delta(), rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, _critical_delta(), rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)

@@ -8,16 +8,32 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+from oscillators.teaching.check import (
+    averaging,
+    braking,
+    froude,
+    hoop,
+    pendulum,
+    relaxation,
+    series,
+    turbulent,
+)
 from oscillators.teaching.check._result import CheckResult
-from oscillators.teaching.check.relaxation import _PHI_DEFAULT
+from oscillators.teaching.check.relaxation import PHI_DEFAULT
 
-__all__ = []
+__all__ = ["CHECKERS", "QUESTIONS", "Question"]
 
-def _checkers() -> dict[str, Callable[..., CheckResult]]:
-    """:data:`oscillators.teaching.check.CHECKERS`, built after this module is imported."""
-    from oscillators.teaching.check import CHECKERS
 
-    return CHECKERS
+def _natural(name: str) -> list[int | str]:
+    return [int(s) if s.isdigit() else s for s in re.split(r"(\d+)", name)]
+
+
+#: Every checker by name (``"exercise_5_3_period"``), in exercise order.
+CHECKERS: dict[str, Callable[..., CheckResult]] = dict(sorted(
+    ((name, fn) for module in (hoop, series, pendulum, braking, turbulent, froude, averaging,
+                                relaxation)
+     for name, fn in vars(module).items() if name.startswith("exercise_") and callable(fn)),
+    key=lambda item: _natural(item[0])))
 
 
 @dataclass(frozen=True)
@@ -46,7 +62,7 @@ class Question:
     --------
     >>> q = QUESTIONS["5.3"][2]
     >>> q.call()
-    'check.exercise_5_3_period(answer, eps=0.1, x0=1.0)'
+    'osc.check.exercise_5_3_period(answer, eps=0.1, x0=1.0)'
     >>> print(q.with_params(eps=0.2).text()[:41])
     The period for $\\varepsilon = 0.2$, $x(0)
     >>> q.check(None).status
@@ -62,7 +78,7 @@ class Question:
 
     def check(self, answer: Any, **overrides: Any) -> CheckResult:
         """Run the checker on ``answer`` with the registered (or overridden) parameters."""
-        return _checkers()[self.checker](answer, **{**self.params, **overrides})
+        return CHECKERS[self.checker](answer, **{**self.params, **overrides})
 
     def text(self) -> str:
         """The prompt with the parameter values filled in."""
@@ -74,13 +90,16 @@ class Question:
         return re.sub(r"\{\{(\w+)\}\}", value, self.prompt)
 
     def call(self, variable: str = "answer") -> str:
-        """The Python call of the checker, as written into the student notebook."""
+        """The Python call of the checker, as written into the student notebook.
+
+        It uses the notebooks' one import form, ``import oscillators as osc``.
+        """
         args = "".join(f", {k}={v!r}" for k, v in self.params.items())
-        return f"check.{self.checker}({variable}{args})"
+        return f"osc.check.{self.checker}({variable}{args})"
 
     def with_params(self, **params: Any) -> Question:
         """A copy with some parameters changed (``ValueError`` for unknown names)."""
-        accepted = inspect.signature(_checkers()[self.checker]).parameters
+        accepted = inspect.signature(CHECKERS[self.checker]).parameters
         unknown = [k for k in params if k not in accepted or k == "answer"]
         if unknown:
             raise ValueError(f"{self.checker} has no parameter(s) {unknown}")
@@ -234,15 +253,15 @@ QUESTIONS: dict[str, list[Question]] = {
     "5.12": [
         _q("5.12", "folds", "exercise_5_12_folds",
            "The two values of $x$ where the slow motion breaks down.",
-           "a list of two numbers (or numeric expressions as strings)", phi=_PHI_DEFAULT),
+           "a list of two numbers (or numeric expressions as strings)", phi=PHI_DEFAULT),
         _q("5.12", "landings", "exercise_5_12_landings",
            "The two values of $x$ where the jumps end.",
-           "a list of two numbers (or numeric expressions as strings)", phi=_PHI_DEFAULT),
+           "a list of two numbers (or numeric expressions as strings)", phi=PHI_DEFAULT),
         _q("5.12", "coefficient", "exercise_5_12_period_coefficient",
            "The coefficient $c$ of the asymptotic period $T \\approx c\\,\\mu$.",
-           "a number (or a numeric expression such as a sum of logarithms)", phi=_PHI_DEFAULT),
+           "a number (or a numeric expression such as a sum of logarithms)", phi=PHI_DEFAULT),
         _q("5.12", "numerical-period", "exercise_5_12_numerical_period",
            "The period of the limit cycle by numerical integration for $\\mu = {{mu}}$.",
-           mu=10.0, phi=_PHI_DEFAULT),
+           mu=10.0, phi=PHI_DEFAULT),
     ],
 }

@@ -6,14 +6,14 @@ import functools
 from typing import Any
 
 from oscillators.core.formula import to_expression
-from oscillators.teaching.check._answers import _LIST_FORMAT, _NUMBER_FORMAT
-from oscillators.teaching.check._judge import _number, _unordered
-from oscillators.teaching.check._params import _positive_param, _rtol, _text_param
+from oscillators.teaching.check._answers import LIST_FORMAT, NUMBER_FORMAT
+from oscillators.teaching.check._judge import judge_number, judge_unordered
+from oscillators.teaching.check._params import positive_param, rtol_param, text_param
 from oscillators.teaching.check._result import CheckResult
 
 __all__ = []
 
-_PHI_DEFAULT = "-(1 + x - x**2)"
+PHI_DEFAULT = "-(1 + x - x**2)"
 
 
 @functools.lru_cache(maxsize=16)
@@ -28,7 +28,7 @@ _RELAX_HINT = ("Slow motion: drop the inertia term; it breaks down where the dam
                "integral x_τ + Φ(x) = const with x_τ = 0 at both ends links fold and landing.")
 
 
-def exercise_5_12_folds(answer: Any, phi: str = _PHI_DEFAULT, *,
+def exercise_5_12_folds(answer: Any, phi: str = PHI_DEFAULT, *,
                         rtol: float = 1e-4) -> CheckResult:
     """The two folds (ends of the slow branches) of ``x'' + x + mu*phi(x)*x' = 0``.
 
@@ -40,13 +40,13 @@ def exercise_5_12_folds(answer: Any, phi: str = _PHI_DEFAULT, *,
     >>> exercise_5_12_folds(["(1 - sqrt(5))/2", "(1 + sqrt(5))/2"]).correct
     True
     """
-    rtol = _rtol(rtol)
-    ref = _relaxed(_text_param("phi", phi)).fold_values
-    return _unordered(answer, ref, rtol=rtol, hint=_RELAX_HINT,
-                      fmt=_LIST_FORMAT.replace("[x1, x2, x3]", "[x1, x2]"))
+    rtol = rtol_param(rtol)
+    ref = _relaxed(text_param("phi", phi)).fold_values
+    return judge_unordered(answer, ref, rtol=rtol, hint=_RELAX_HINT,
+                           fmt=LIST_FORMAT.replace("[x1, x2, x3]", "[x1, x2]"))
 
 
-def exercise_5_12_landings(answer: Any, phi: str = _PHI_DEFAULT, *,
+def exercise_5_12_landings(answer: Any, phi: str = PHI_DEFAULT, *,
                            rtol: float = 1e-4) -> CheckResult:
     """Where the two jumps end (two numbers, any order; ``osc.relaxation(phi).landings``).
 
@@ -55,15 +55,15 @@ def exercise_5_12_landings(answer: Any, phi: str = _PHI_DEFAULT, *,
     >>> exercise_5_12_landings([2.736068, -1.736068]).correct
     True
     """
-    rtol = _rtol(rtol)
-    r = _relaxed(_text_param("phi", phi))
+    rtol = rtol_param(rtol)
+    r = _relaxed(text_param("phi", phi))
     hint = ("Each jump starts at a fold at rest and ends at the other root of Φ(x) = Φ(fold), "
             "where Φ' is the damping coefficient. " + _RELAX_HINT)
-    return _unordered(answer, r.landing_values, rtol=rtol, hint=hint,
-                      fmt=_LIST_FORMAT.replace("[x1, x2, x3]", "[x1, x2]"))
+    return judge_unordered(answer, r.landing_values, rtol=rtol, hint=hint,
+                           fmt=LIST_FORMAT.replace("[x1, x2, x3]", "[x1, x2]"))
 
 
-def exercise_5_12_amplitude(answer: Any, phi: str = _PHI_DEFAULT, *,
+def exercise_5_12_amplitude(answer: Any, phi: str = PHI_DEFAULT, *,
                             rtol: float = 1e-3) -> CheckResult:
     """The largest ``|x|`` on the relaxation cycle for large ``mu`` (relative 1e-3).
 
@@ -72,13 +72,13 @@ def exercise_5_12_amplitude(answer: Any, phi: str = _PHI_DEFAULT, *,
     >>> exercise_5_12_amplitude(2.736).correct
     True
     """
-    rtol = _rtol(rtol)
-    ref = _relaxed(_text_param("phi", phi)).amplitude
-    return _number(answer, ref, rtol=rtol, hint="The largest excursion is the farther of the "
-                   "two landing points. " + _RELAX_HINT, fmt=_NUMBER_FORMAT)
+    rtol = rtol_param(rtol)
+    ref = _relaxed(text_param("phi", phi)).amplitude
+    return judge_number(answer, ref, rtol=rtol, hint="The largest excursion is the farther of the "
+                        "two landing points. " + _RELAX_HINT, fmt=NUMBER_FORMAT)
 
 
-def exercise_5_12_period_coefficient(answer: Any, phi: str = _PHI_DEFAULT, *,
+def exercise_5_12_period_coefficient(answer: Any, phi: str = PHI_DEFAULT, *,
                                      rtol: float = 1e-4) -> CheckResult:
     """The coefficient ``c`` of the period ``T ~ c*mu`` for large ``mu`` (relative 1e-4).
 
@@ -90,11 +90,11 @@ def exercise_5_12_period_coefficient(answer: Any, phi: str = _PHI_DEFAULT, *,
     >>> exercise_5_12_period_coefficient("15/4 + 2*log(2) - log(19)").correct
     True
     """
-    rtol = _rtol(rtol)
-    ref = float(_relaxed(_text_param("phi", phi)).period_coefficient)
+    rtol = rtol_param(rtol)
+    ref = float(_relaxed(text_param("phi", phi)).period_coefficient)
     hint = ("Add the slow times of the two branches: on each, the slow first integral "
             "S(x) = ln|x| + … changes by S(fold) − S(landing).")
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 @functools.lru_cache(maxsize=16)
@@ -108,7 +108,7 @@ def _numerical_period(phi: str, mu: float) -> float:
     return float(limit_cycle(lienard_system(damping, X), guess=guess).period)
 
 
-def exercise_5_12_numerical_period(answer: Any, mu: float = 10.0, phi: str = _PHI_DEFAULT, *,
+def exercise_5_12_numerical_period(answer: Any, mu: float = 10.0, phi: str = PHI_DEFAULT, *,
                                    rtol: float = 1e-3) -> CheckResult:
     """The period of the limit cycle by numerical integration for the given ``mu``.
 
@@ -120,12 +120,12 @@ def exercise_5_12_numerical_period(answer: Any, mu: float = 10.0, phi: str = _PH
     >>> exercise_5_12_numerical_period(24.84).correct
     True
     """
-    mu, rtol = _positive_param("mu", mu), _rtol(rtol)
-    phi = _text_param("phi", phi)
+    mu, rtol = positive_param("mu", mu), rtol_param(rtol)
+    phi = text_param("phi", phi)
     ref = _numerical_period(phi, mu)
     asym = float(_relaxed(phi).period_coefficient) * mu
     traps = [(asym, "That is the leading asymptotic value c·μ; the question asks for the period "
                     "of the integrated equation, which is longer at moderate μ.")]
     hint = ("Integrate from a point near the cycle until the transient has died out, then "
             "measure the time between successive maxima of x.")
-    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=NUMBER_FORMAT)

@@ -9,23 +9,23 @@ from typing import Any
 import sympy as sp
 
 from oscillators.teaching.check._answers import (
-    _NUMBER_FORMAT,
     EPS,
+    NUMBER_FORMAT,
     TAU,
     A,
-    _as_formula,
-    _canon,
-    _names,
+    answer_names,
+    as_formula,
+    canonical,
 )
-from oscillators.teaching.check._evaluation import _same_function
-from oscillators.teaching.check._judge import _guarded, _number
-from oscillators.teaching.check._judge_formula import _formula
-from oscillators.teaching.check._params import _finite_param, _positive_param, _rtol, _text_param
-from oscillators.teaching.check._result import CheckResult, _correct, _Unreadable, _wrong
+from oscillators.teaching.check._evaluation import same_function
+from oscillators.teaching.check._judge import guarded, judge_number
+from oscillators.teaching.check._judge_formula import judge_formula
+from oscillators.teaching.check._params import finite_param, positive_param, rtol_param, text_param
+from oscillators.teaching.check._result import CheckResult, Unreadable, correct_result, wrong_result
 
 __all__ = []
 
-_SERIES_NAMES = _names(EPS, A)
+_SERIES_NAMES = answer_names(EPS, A)
 
 _SERIES_DOMAINS = {EPS: (0.02, 0.4), A: (0.3, 2.5)}
 
@@ -41,7 +41,7 @@ def _lindstedt(g: str, order: int) -> Any:
 
 
 def _series(g: Any, order: int = 2) -> Any:
-    return _lindstedt(_text_param("g", g), order)
+    return _lindstedt(text_param("g", g), order)
 
 
 _EPS_POWER = ("In the textbook's convention the k-th frequency correction carries the factor "
@@ -61,12 +61,12 @@ def exercise_5_2_omega2(answer: Any, g: str = "x**3") -> CheckResult:
     >>> exercise_5_2_omega2("-21/256*a^4").correct
     False
     """
-    ref = _canon(_series(g).omega_terms[2])
+    ref = canonical(_series(g).omega_terms[2])
     hint = ("Collect the resonant (cos τ) terms of the second-order equation, including the "
             "cross terms of ω₁ with x₁, and set their coefficient to zero.")
     traps = [(ref / EPS**2, _EPS_POWER)]
-    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
-                    traps=traps, fmt=_SERIES_FORMAT)
+    return judge_formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                         traps=traps, fmt=_SERIES_FORMAT)
 
 
 def exercise_5_2_omega(answer: Any, g: str = "x**3") -> CheckResult:
@@ -79,23 +79,23 @@ def exercise_5_2_omega(answer: Any, g: str = "x**3") -> CheckResult:
     >>> exercise_5_2_omega("1 + 3*eps*a**2/8 - 21*eps**2*a**4/256").correct
     True
     """
-    ref = _canon(_series(g).omega)
+    ref = canonical(_series(g).omega)
     hint = "Add the first- and second-order corrections to the linear frequency."
-    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
-                    fmt=_SERIES_FORMAT)
+    return judge_formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                         fmt=_SERIES_FORMAT)
 
 
-@_guarded
+@guarded
 def _series_formula(answer: Any, reference: sp.Expr, order: int, hint: str) -> CheckResult:
-    expr = _as_formula(answer, _SERIES_NAMES)
+    expr = as_formula(answer, _SERIES_NAMES)
     if sp.count_ops(expr) > 200:
-        raise _Unreadable("the formula is too long to expand")
+        raise Unreadable("the formula is too long to expand")
     truncated = sp.series(expr, EPS, 0, order + 1).removeO()
-    if _same_function(truncated, reference, _SERIES_DOMAINS):
-        extra = "" if _same_function(expr, reference, _SERIES_DOMAINS) else (
+    if same_function(truncated, reference, _SERIES_DOMAINS):
+        extra = "" if same_function(expr, reference, _SERIES_DOMAINS) else (
             " (your expression also has terms beyond the order asked for; they were ignored)")
-        return _correct(f"Correct to order eps**{order}: {sp.sstr(truncated)}{extra}.")
-    return _wrong(hint)
+        return correct_result(f"Correct to order eps**{order}: {sp.sstr(truncated)}{extra}.")
+    return wrong_result(hint)
 
 
 def exercise_5_2_period(answer: Any, g: str = "x**3") -> CheckResult:
@@ -112,7 +112,7 @@ def exercise_5_2_period(answer: Any, g: str = "x**3") -> CheckResult:
     >>> exercise_5_2_period("2*pi/(1 + 3*eps*a^2/8 - 21*eps^2*a^4/256)").correct
     True
     """
-    ref = _canon(_series(g).period)
+    ref = canonical(_series(g).period)
     hint = ("Expand 2π/ω with ω = 1 + ω₁ + ω₂ as a series in ε: the square of the "
             "first-order term contributes at second order too.")
     return _series_formula(answer, ref, 2, hint, fmt=_SERIES_FORMAT)
@@ -132,7 +132,7 @@ def _quadratic_orbit(eps: float, x0: float) -> tuple[float, float, float]:
 
 
 def _quadratic_params(eps: Any, x0: Any) -> tuple[float, float]:
-    eps, x0 = _finite_param("eps", eps), _positive_param("x0", x0)
+    eps, x0 = finite_param("eps", eps), positive_param("x0", x0)
     _quadratic_orbit(eps, x0)  # raises ValueError when the orbit is not closed
     return eps, x0
 
@@ -149,10 +149,10 @@ def exercise_5_3_energy(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
     (True, False)
     """
     eps, x0 = _quadratic_params(eps, x0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _quadratic_orbit(eps, x0)[0]
     hint = "At the release the mass is at rest: all the energy is potential energy U(x0)."
-    return _number(answer, ref, rtol=rtol, hint=hint, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
 def exercise_5_3_turning_point(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
@@ -167,13 +167,13 @@ def exercise_5_3_turning_point(answer: Any, eps: float = 0.1, x0: float = 1.0, *
     True
     """
     eps, x0 = _quadratic_params(eps, x0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _quadratic_orbit(eps, x0)[1]
     hint = ("Solve U(x) = E0 for the root on the other side of the centre; the release point "
             "is one root, so the cubic can be divided by (x − x0).")
     traps = [(x0, "That is the release point; the question asks for the turning point on the "
                   "other side.")]
-    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=NUMBER_FORMAT)
 
 
 @functools.lru_cache(maxsize=64)
@@ -194,7 +194,7 @@ def exercise_5_3_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
     (True, False)
     """
     eps, x0 = _quadratic_params(eps, x0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _quadratic_orbit(eps, x0)[2]
     traps = [
         (_series_period_value(eps, x0), "That is close to the value of the perturbation series; "
@@ -204,7 +204,7 @@ def exercise_5_3_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
     hint = ("Integrate dx / sqrt(2(E0 − U(x))) from the left to the right turning point and "
             "double it; the integrand is singular at both ends, so substitute or use a "
             "quadrature that copes with end-point singularities.")
-    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=NUMBER_FORMAT)
 
 
 def exercise_5_3_omega1(answer: Any, g: str = "x**2") -> CheckResult:
@@ -217,11 +217,11 @@ def exercise_5_3_omega1(answer: Any, g: str = "x**2") -> CheckResult:
     >>> exercise_5_3_omega1(0).correct, exercise_5_3_omega1("eps*a").correct
     (True, False)
     """
-    ref = _canon(_lindstedt(_text_param("g", g), 1).omega_terms[1])
+    ref = canonical(_lindstedt(text_param("g", g), 1).omega_terms[1])
     hint = ("Write x0² with cos²τ = (1 + cos 2τ)/2 and look for a cos τ term in the "
             "first-order equation.")
-    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
-                    fmt=_SERIES_FORMAT)
+    return judge_formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                         fmt=_SERIES_FORMAT)
 
 
 def exercise_5_3_x1(answer: Any, g: str = "x**2") -> CheckResult:
@@ -234,13 +234,13 @@ def exercise_5_3_x1(answer: Any, g: str = "x**2") -> CheckResult:
     >>> exercise_5_3_x1("eps*a**2/6*(-3 + 2*cos(tau) + cos(2*tau))").correct
     True
     """
-    ref = _canon(_series(g).x_terms[1])
-    names = _names(EPS, A, TAU)
+    ref = canonical(_series(g).x_terms[1])
+    names = answer_names(EPS, A, TAU)
     domains = {**_SERIES_DOMAINS, TAU: (0.1, 6.2)}
     hint = ("Solve x₁'' + x₁ = −ε x₀² with x₀ = a cos τ: a constant and a cos 2τ part, plus the "
             "free cos τ term fixed by x₁(0) = 0.")
     fmt = "Give a formula in eps, a and tau as a string, e.g. \"eps*a*cos(tau)**2\"."
-    return _formula(answer, ref, names=names, domains=domains, hint=hint, fmt=fmt)
+    return judge_formula(answer, ref, names=names, domains=domains, hint=hint, fmt=fmt)
 
 
 def exercise_5_3_omega2(answer: Any, g: str = "x**2") -> CheckResult:
@@ -253,11 +253,11 @@ def exercise_5_3_omega2(answer: Any, g: str = "x**2") -> CheckResult:
     >>> exercise_5_3_omega2("-5/12*eps^2*a^2").correct
     True
     """
-    ref = _canon(_series(g).omega_terms[2])
+    ref = canonical(_series(g).omega_terms[2])
     hint = ("Write −2ε x₀ x₁ as a sum of harmonics and remove the resonant cos τ term of the "
             "second-order equation.")
-    return _formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
-                    traps=[(ref / EPS**2, _EPS_POWER)], fmt=_SERIES_FORMAT)
+    return judge_formula(answer, ref, names=_SERIES_NAMES, domains=_SERIES_DOMAINS, hint=hint,
+                         traps=[(ref / EPS**2, _EPS_POWER)], fmt=_SERIES_FORMAT)
 
 
 def exercise_5_3_series_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
@@ -273,9 +273,9 @@ def exercise_5_3_series_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *
     (True, False)
     """
     eps, x0 = _quadratic_params(eps, x0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _series_period_value(eps, x0)
     traps = [(_quadratic_orbit(eps, x0)[2], "That is close to the quadrature value; the question "
                                             "asks for the value of the series.")]
     hint = "Insert the numbers into T = 2π/ω with the second-order ω, expanded in ε."
-    return _number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=hint, traps=traps, fmt=NUMBER_FORMAT)

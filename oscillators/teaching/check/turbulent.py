@@ -6,9 +6,9 @@ import functools
 import math
 from typing import Any
 
-from oscillators.teaching.check._answers import _LIST_FORMAT, _NUMBER_FORMAT
-from oscillators.teaching.check._judge import _number, _sequence
-from oscillators.teaching.check._params import _finite_param, _int_param, _positive_param, _rtol
+from oscillators.teaching.check._answers import LIST_FORMAT, NUMBER_FORMAT
+from oscillators.teaching.check._judge import judge_number, judge_sequence
+from oscillators.teaching.check._params import finite_param, int_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
 
 __all__ = []
@@ -22,7 +22,7 @@ def _turbulent_angles(c: float, phi0: float, n: int) -> tuple[float, ...]:
 
 
 def _turbulent_params(c: Any, phi0: Any) -> tuple[float, float]:
-    c, phi0 = _positive_param("c", c), _finite_param("phi0", phi0)
+    c, phi0 = positive_param("c", c), finite_param("phi0", phi0)
     if not 0 < abs(phi0) < math.pi:
         raise ValueError(f"phi0 must satisfy 0 < |phi0| < pi (released below the top), got "
                          f"{phi0!r}")
@@ -47,12 +47,12 @@ def exercise_5_6_first_turning_angle(answer: Any, c: float = 0.5, phi0: float = 
     True
     """
     c, phi0 = _turbulent_params(c, phi0)
-    rtol = _rtol(rtol)
+    rtol = rtol_param(rtol)
     ref = _turbulent_angles(c, phi0, 1)[1]
     traps = [(-phi0, "Without damping the pendulum would swing to −φ0; the damping makes the "
                      "swing shorter."),
              (math.degrees(ref), "Give the angle in radians, not degrees.")]
-    return _number(answer, ref, rtol=rtol, hint=_TURB_HINT, traps=traps, fmt=_NUMBER_FORMAT)
+    return judge_number(answer, ref, rtol=rtol, hint=_TURB_HINT, traps=traps, fmt=NUMBER_FORMAT)
 
 
 def exercise_5_6_turning_angles(answer: Any, c: float = 0.5, phi0: float = -3.0, n: int = 4,
@@ -68,6 +68,6 @@ def exercise_5_6_turning_angles(answer: Any, c: float = 0.5, phi0: float = -3.0,
     True
     """
     c, phi0 = _turbulent_params(c, phi0)
-    n, rtol = _int_param("n", n, 1), _rtol(rtol)
+    n, rtol = int_param("n", n, 1), rtol_param(rtol)
     ref = _turbulent_angles(c, phi0, n)
-    return _sequence(answer, ref, rtol=rtol, hint=_TURB_HINT, fmt=_LIST_FORMAT)
+    return judge_sequence(answer, ref, rtol=rtol, hint=_TURB_HINT, fmt=LIST_FORMAT)

@@ -1,0 +1,171 @@
+"""The answer cells of the student edition, and the checker parameters they use.
+
+For each question that :data:`oscillators.teaching.check.QUESTIONS` registers for an
+exercise, the student edition shows the question (markdown), a code cell
+``answer = None  # your answer: ...`` and a code cell that prints the checker's verdict;
+with ``None`` the checker says "no answer yet", so the edition builds. An instructor may
+change the checkers' parameters for a term (``--set 5.3:eps=0.2``, see
+:func:`apply_settings`); the questions then show the new values.
+
+Examples
+--------
+>>> registry, changed = apply_settings(["5.3:period:eps=0.2"])
+>>> cells = question_cells("5.3", registry["5.3"], changed["5.3"])
+>>> print(next(c for c in cells if c["id"] == "student-5-3-period-c")["source"])
+import oscillators as osc
+<BLANKLINE>
+print(osc.check.exercise_5_3_period(answer, eps=0.2, x0=1.0))
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from bookkit.notebooks import code_cell, markdown_cell
+from oscillators.teaching import check
+
+__all__ = ["apply_settings", "exercise_number", "question_cells"]
+
+Cell = dict[str, Any]
+
+
+def exercise_number(label: str = "", filename: str = "") -> str | None:
+    """The exercise number ``"5.3"`` from a label ``ex-5-3`` or a file ``exercise-5-03``.
+
+    Examples
+    --------
+    >>> exercise_number("ex-5-3"), exercise_number("", "book/exercises/exercise-5-12.ipynb")
+    ('5.3', '5.12')
+    >>> exercise_number("sol-a") is None
+    True
+    """
+    pattern = r"(\d+)[-._]0*(\d+)"
+    m = re.fullmatch(r"ex(?:ercise)?-" + pattern, label or "")
+    if not m:
+        m = re.fullmatch(r"exercise-" + pattern, Path(filename).stem) if filename else None
+    return f"{int(m.group(1))}.{int(m.group(2))}" if m else None
+
+
+def _param_text(params: Mapping[str, Any]) -> str:
+    return ", ".join(f"`{k} = {v!r}`" for k, v in params.items())
+
+
+def question_cells(exercise: str, questions: Sequence[check.Question],
+                   changed: Mapping[str, Mapping[str, Any]] | None = None) -> list[Cell]:
+    """The cells inserted for the questions of one exercise.
+
+    An introduction, then per question: the question (markdown), the answer cell
+    ``answer = None  # your answer: ...`` and the cell that prints the checker's verdict,
+    written with the book's one import form, ``import oscillators as osc``.
+    ``changed`` maps a question key to the parameters that differ from the registry's
+    defaults; they are pointed out, since the exercise statement may still show the old ones.
+
+    Examples
+    --------
+    >>> cells = question_cells("5.9", check.QUESTIONS["5.9"])
+    >>> len(cells), cells[2]["source"].split("  #")[0]
+    (7, 'answer = None')
+    >>> print(cells[3]["source"])
+    import oscillators as osc
+    <BLANKLINE>
+    print(osc.check.exercise_5_9_a_eta(answer, f='(1 - v**2/3)*v'))
+    """
+    if not questions:
+        return []
+    slug = exercise.replace(".", "-")
+    cells = [markdown_cell(
+        "## Your answers\n\n"
+        "This is the student edition: the worked solution is not part of it. Work the "
+        "exercise, then type each answer into the code cell under its question (replace "
+        "`None`), run that cell and the one after it. The checker recomputes the result "
+        "with the `oscillators` package and tells you whether your answer is right, with a "
+        "hint when it is not.",
+        f"student-{slug}-intro", ["student-question"])]
+    changed = changed or {}
+    for i, q in enumerate(questions):
+        letter = chr(ord("a") + i) if i < 26 else str(i + 1)
+        text = f"**Question {exercise} ({letter}).** {q.text()}\n\nAnswer with {q.answer_format}."
+        if q.params:
+            text += f" The checker uses {_param_text(q.params)}."
+        if changed.get(q.key):
+            text += (f"\n\n```{{note}}\nFor this course the values {_param_text(changed[q.key])} "
+                     "differ from the exercise statement above: use these.\n```")
+        fmt = q.answer_format.replace("`", "")
+        cells.append(markdown_cell(text, f"student-{slug}-{q.key}-q", ["student-question"]))
+        cells.append(code_cell(f"answer = None  # your answer: {fmt}",
+                               f"student-{slug}-{q.key}-a", ["student-answer"]))
+        cells.append(code_cell(f"import oscillators as osc\n\nprint({q.call()})",
+                               f"student-{slug}-{q.key}-c", ["student-check"]))
+    return cells
+
+
+def apply_settings(
+    specs: Sequence[str],
+    questions: Mapping[str, Sequence[check.Question]] | None = None,
+) -> tuple[dict[str, list[check.Question]], dict[str, dict[str, dict[str, Any]]]]:
+    """Apply parameter settings ``EXERCISE:[QUESTION:]PARAM=VALUE`` to a copy of the registry.
+
+    ``5.3:eps=0.2`` sets ``eps`` for every question of Exercise 5.3 that has it,
+    ``5.3:period:eps=0.2`` for one question. The value is read as a Python literal (else
+    kept as a string) and validated by the checker.
+
+    Parameters
+    ----------
+    specs : sequence of str
+        The settings, in order (a later one wins).
+    questions : mapping, optional
+        The registry to start from (default :data:`oscillators.teaching.check.QUESTIONS`,
+        which is left unchanged).
+
+    Returns
+    -------
+    registry : dict
+        Exercise -> its questions, with the new parameters.
+    changed : dict
+        Exercise -> question key -> the parameters that were set.
+
+    Raises
+    ------
+    ValueError
+        For a malformed setting, a parameter no question of the exercise has, or a value
+        the checker refuses.
+
+    Examples
+    --------
+    >>> registry, changed = apply_settings(["5.3:period:x0=0.8"])
+    >>> changed
+    {'5.3': {'period': {'x0': 0.8}}}
+    >>> apply_settings(["5.3:omega=2"])
+    Traceback (most recent call last):
+    ...
+    ValueError: --set '5.3:omega=2': no question of Exercise 5.3 has parameter 'omega'
+    """
+    source = check.QUESTIONS if questions is None else questions
+    registry = {ex: list(qs) for ex, qs in source.items()}
+    changed: dict[str, dict[str, dict[str, Any]]] = {}
+    for spec in specs:
+        m = re.fullmatch(r"(\d+\.\d+):(?:([\w-]+):)?(\w+)=(.+)", spec.strip())
+        if not m:
+            raise ValueError(f"--set {spec!r}: expected EXERCISE:[QUESTION:]PARAM=VALUE, "
+                             "e.g. 5.3:eps=0.2")
+        ex, key, name, raw = m.groups()
+        try:
+            value = ast.literal_eval(raw)
+        except (ValueError, SyntaxError):
+            value = raw
+        hits = 0
+        for i, q in enumerate(registry.get(ex, [])):
+            if (key is None or q.key == key) and name in q.params:
+                registry[ex][i] = q.with_params(**{name: value})
+                changed.setdefault(ex, {}).setdefault(q.key, {})[name] = value
+                hits += 1
+        if not hits:
+            raise ValueError(f"--set {spec!r}: no question of Exercise {ex} has parameter {name!r}")
+        for q in registry[ex]:
+            if name in q.params:
+                q.check(None)  # parameters are validated by the checker: ValueError if bad
+    return registry, changed
