@@ -7,7 +7,7 @@ import math
 import mpmath
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from scipy.special import ellipk
@@ -53,13 +53,20 @@ def test_duffing_constants_textbook_eq_5_13() -> None:
 
 @FAST
 @given(eps=st.floats(-0.95, 3.0), a=st.floats(0.0, 2.0), t=st.floats(0.0, 50.0))
+@example(eps=1.869140625, a=1.8690433069257522, t=44.03125)  # E = 7.45, off by 1.4e-12
+@example(eps=3.0, a=2.0, t=18.75)
+@example(eps=3.0, a=2.0, t=50.0)
+@example(eps=-0.95, a=0.99, t=50.0)
+@example(eps=0.0, a=0.0, t=0.0)
 def test_duffing_exact_conserves_energy(eps: float, a: float, t: float) -> None:
     if eps * a * a <= -0.95:
         return
     s = osc.duffing_exact(eps, a)
     x, v = float(s.x(t)), float(s.v(t))
     e = 0.5 * v * v + 0.5 * x * x + 0.25 * eps * x**4
-    assert e == pytest.approx(0.5 * a * a + 0.25 * eps * a**4, abs=1e-12)
+    # relative: the elliptic functions at the argument u = b t (up to about 125 here) carry
+    # a rounding error of order |u| machine epsilons, measured up to 2e-13 of the energy
+    assert e == pytest.approx(0.5 * a * a + 0.25 * eps * a**4, rel=1e-12, abs=1e-15)
     assert float(s.x(t + s.period)) == pytest.approx(x, abs=1e-9)
 
 

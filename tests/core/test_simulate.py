@@ -6,7 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
@@ -40,14 +40,27 @@ def test_ensemble_of_one_keeps_ensemble_shape() -> None:
     assert tr.x.shape == (1, 11)
 
 
+#: Energy drift allowed per unit of the relative tolerance over t_end = 30 (about five
+#: periods). DOP853 controls the local error per step, so the global error grows with the
+#: number of steps: measured on a 20 x 25 grid of the strategy below, the drift stays below
+#: 28 rtol at rtol = 1e-9 and 42 rtol at 1e-10. The budget is 100 rtol.
+DRIFT_BUDGET = 100.0
+
+
 @settings(max_examples=20, deadline=None)
 @given(a=st.floats(0.1, 2.0), eps=st.floats(-0.2, 1.0))
+@example(a=2.0, eps=0.015625)  # drifted 1.6e-8 (the old claim was 1e-8)
+@example(a=2.0, eps=1.0)
+@example(a=2.0, eps=-0.2)
+@example(a=0.1, eps=-0.2)
+@example(a=0.1, eps=1.0)
 def test_energy_conserved_along_trajectories(a: float, eps: float) -> None:
     s = osc.duffing(eps)
-    tr = osc.simulate(s, (a, 0.0), 30.0, n_points=200)
+    rtol = 1e-9
+    tr = osc.simulate(s, (a, 0.0), 30.0, n_points=200, rtol=rtol)
     e = tr.energy
     assert tr.success
-    assert np.max(np.abs(e - e[0])) < 1e-8 * max(1.0, e[0])
+    assert np.max(np.abs(e - e[0])) < DRIFT_BUDGET * rtol * max(1.0, e[0])
 
 
 @settings(max_examples=15, deadline=None)
