@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from scipy.special import lambertw
@@ -15,6 +15,7 @@ from scipy.special import lambertw
 import oscillators as osc
 from oscillators.analysis.cycles.results import NoCycleError
 from oscillators.models import friction as ns
+from oscillators.models.friction.hybrid import within_edge
 
 
 # -- Coulomb friction --------------------------------------------------------------------------
@@ -38,6 +39,10 @@ def test_coulomb_sequence_exact_properties(x0, c0):
 
 @given(st.floats(-8, 8).filter(lambda x: abs(x) > 0.4), st.floats(0.1, 1.0))
 @settings(max_examples=12, deadline=None)
+@example(x0=0.50000000000025, c0=0.1)  # lands 2.5e-13 outside the zone: sticks in both
+@example(x0=8.0, c0=0.1)
+@example(x0=-8.0, c0=1.0)
+@example(x0=0.41, c0=0.1)
 def test_coulomb_simulation_matches_sequence(x0, c0):
     seq = ns.coulomb_turning_points(x0, c0)
     tr = ns.coulomb(c0).integrate((x0, 0.0), np.pi * (seq.half_vibrations + 1))
@@ -130,12 +135,16 @@ def test_braking_zone_simulation_matches_sequence():
 
 @given(st.floats(-12, 12), st.floats(0.5, 4), st.floats(0.1, 3), st.floats(0.2, 2))
 @settings(max_examples=80, deadline=None)
+@example(x0=7.0, k=1.0, f=0.2, w=0.2)  # the 306th turning point is exactly the holding edge
+@example(x0=12.0, k=0.5, f=0.1, w=0.2)
+@example(x0=-12.0, k=4.0, f=3.0, w=2.0)
+@example(x0=0.0, k=0.5, f=0.1, w=0.2)
 def test_braking_zone_counting_rule(x0, k, f, w):
     seq = ns.braking_zone_turning_points(x0, k=k, f=f, half_width=w)
     assert ns.braking_zone_half_vibrations(x0, k=k, f=f, half_width=w) == seq.half_vibrations
-    # energy never increases, and the rest lies in the sticky zone
+    # energy never increases, and the rest lies in the sticky zone (the one edge rule)
     assert np.all(np.diff(seq.energies) <= 1e-12)
-    assert abs(seq.rest_position) <= min(f / k, w) + 1e-12
+    assert within_edge(seq.rest_position, min(f / k, w))
 
 
 @pytest.mark.parametrize("k,f,w", [(2, 1, 0.5), (1, 1, 1), (2, 1, 1), (1, 0.25, 2), (4, 1, 0.5)])

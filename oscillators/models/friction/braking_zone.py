@@ -19,6 +19,7 @@ from oscillators.models.friction.hybrid import (
     HybridSystem,
     ModeSwitch,
     Rhs,
+    within_edge,
 )
 
 __all__ = [
@@ -66,7 +67,7 @@ class BrakingZone(HybridSystem):
 
     def _at_rest(self, x: float) -> str:
         w = self.half_width
-        if abs(x) <= w * (1 + EDGE_RTOL) and self.k * abs(x) <= self.f * (1 + EDGE_RTOL):
+        if _sticks(x, self.k, self.f, w):
             return "stick"
         if abs(x) > w:
             return "free"
@@ -183,6 +184,18 @@ class BrakingSequence:
     sticky_zone: tuple[float, float]
 
 
+def _sticks(x: float, k: float, f: float, w: float) -> bool:
+    """At rest at ``x``: inside the zone, where the brake can hold the spring force."""
+    return within_edge(x, w) and within_edge(k * x, f)
+
+
+def _crosses(e0: float, n: int, k: float, f: float, w: float) -> bool:
+    """Whether the ``n``-th complete crossing of the zone happens: from rest with energy
+    ``e0`` outside it, ``n`` crossings (``2 f w`` each) leave at least the energy of the
+    edge, up to the rule of :func:`within_edge`."""
+    return e0 - 2 * n * f * w >= 0.5 * k * (w * (1 - EDGE_RTOL)) ** 2
+
+
 def _next_turning_point(x: float, k: float, f: float, w: float) -> float:
     """From rest at ``x`` (which does not stick), the next point where ``v = 0``.
 
@@ -235,11 +248,18 @@ def braking_zone_turning_points(
     x0 = val.finite("x0", x0)
     k, f, w = val.positive("k", k), val.positive("f", f), val.positive("half_width", half_width)
     xs, crossings = [x0], 0
-    tol = 1 + 1e-12  # (rounding next to the edges)
-    while not (abs(xs[-1]) <= w * tol and k * abs(xs[-1]) <= f * tol):
-        xn = _next_turning_point(xs[-1], k, f, w)
-        if abs(xs[-1]) >= w and abs(xn) >= w and xn * xs[-1] < 0:
+    e0 = 0.5 * k * x0 * x0
+    while not _sticks(xs[-1], k, f, w):
+        x = xs[-1]
+        if abs(x) >= w and _crosses(e0, crossings + 1, k, f, w):
+            # a complete crossing costs exactly 2 f w: the turning point follows from the
+            # energy E0 - 2 n f w, computed afresh each time (no rounding drift over many
+            # swings), and lands on the far edge when that energy is the edge's
             crossings += 1
+            energy = e0 - 2 * crossings * f * w
+            xn = -math.copysign(max(math.sqrt(2 * max(energy, 0.0) / k), w), x)
+        else:
+            xn = _next_turning_point(x, k, f, w)
         xn = 0.0 if abs(xn) < 1e-15 * max(1.0, abs(x0)) else xn
         xs.append(xn)
         if len(xs) > 10_000_000:  # pragma: no cover - guarded by the energy loss per swing
@@ -291,9 +311,13 @@ def braking_zone_half_vibrations(
     if a <= w:
         return coulomb_swings(a)
     e0 = 0.5 * k * a * a
-    n = max(0, math.floor((e0 - 0.5 * k * w * w) / (2 * f * w) + 1e-12))
+    n = max(0, math.floor((e0 - 0.5 * k * w * w) / (2 * f * w)))
+    while n > 0 and not _crosses(e0, n, k, f, w):  # the same rule as the sequence
+        n -= 1
+    while _crosses(e0, n + 1, k, f, w):
+        n += 1
     en = e0 - 2 * n * f * w
-    if n > 0 and en <= 0.5 * k * w * w * (1 + 1e-12) and k * w <= f * (1 + 1e-12):
+    if n > 0 and _sticks(math.sqrt(2 * max(en, 0.0) / k), k, f, w):
         return n  # the N-th turning point is on the edge of the zone, and the edge holds
     d = (-f + math.sqrt(max(0.0, f * f + 2 * k * (en - f * w)))) / k
     return n + 1 + coulomb_swings(d)

@@ -14,10 +14,10 @@ import numpy as np
 from oscillators.core import validate as val
 from oscillators.models._terms import zeros_of
 from oscillators.models.friction.hybrid import (
-    EDGE_RTOL,
     HybridSystem,
     ModeSwitch,
     Rhs,
+    within_edge,
 )
 
 __all__ = ["Coulomb", "CoulombSequence", "coulomb", "coulomb_turning_points"]
@@ -68,7 +68,7 @@ class Coulomb(HybridSystem):
 
     def _transition(self, mode: str, label: str, x: float, v: float) -> tuple[str, float, float]:
         # a turning point on the edge of the sticky zone (up to integration error) sticks
-        if abs(x) <= self.c0 * (1 + EDGE_RTOL):
+        if within_edge(x, self.c0):
             return "stick", x, 0.0
         return self._initial_mode(x, 0.0), x, 0.0
 
@@ -200,7 +200,7 @@ def coulomb_turning_points(x0: float, c0: float, *, k: float = 1.0) -> CoulombSe
     c0 = val.positive("c0", c0)
     k = val.positive("k", k)
     xs = [x0]
-    while abs(xs[-1]) > c0 * (1 + 1e-12):  # (rounding: 2 c0 - x can land next to c0)
+    while not within_edge(xs[-1], c0):  # the rule of the simulation's stick mode
         xn = xs[-1]
         xs.append(2 * c0 - xn if xn > 0 else -2 * c0 - xn)
     x = np.array(xs)

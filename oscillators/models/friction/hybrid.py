@@ -43,6 +43,21 @@ Rhs = Callable[[float, Array], list[float]]
 EDGE_RTOL = 1e-9
 
 
+def within_edge(value: float, edge: float) -> bool:
+    """The one sticky-zone rule: ``|value| <= edge``, up to the relative :data:`EDGE_RTOL`.
+
+    The simulations and the exact sequences of the friction oscillators both use it, so
+    that a turning point that lands on the edge of a sticky zone (up to the integration
+    error, or the rounding of an exact recursion) sticks in both.
+
+    Examples
+    --------
+    >>> within_edge(0.1 + 1e-12, 0.1), within_edge(0.1 + 1e-6, 0.1)
+    (True, False)
+    """
+    return abs(value) <= edge * (1 + EDGE_RTOL)
+
+
 #: A switch out of a mode: (label, g(x, v), direction); the mode ends where g crosses 0
 #: in that direction. (Events that a caller asks for along the trajectory are
 #: :class:`~oscillators.core.events.Event`.)
