@@ -26,3 +26,4 @@ parts:
     chapters:
       - file: book/instructors
       - file: book/coverage
+      - file: book/errata

@@ -19,12 +19,13 @@ Examples
 --------
 >>> from bookkit import CheckTable
 >>> t = CheckTable("demo")
->>> t.number("period of Exercise 5.3", "6.312", 6.31204)
+>>> t.number("period of Exercise 5.3", "6.312", 6.31204, ref="Exercise 5.3")
 >>> t.ok
 True
 """
 
-from bookkit.checktable import CheckEntry, CheckFailure, CheckTable
+from bookkit.check_entry import SOURCES, CheckEntry
+from bookkit.checktable import CheckFailure, CheckTable
 from bookkit.textbook_values import printed_tolerance
 
-__all__ = ["CheckEntry", "CheckFailure", "CheckTable", "printed_tolerance"]
+__all__ = ["SOURCES", "CheckEntry", "CheckFailure", "CheckTable", "printed_tolerance"]

@@ -5,9 +5,10 @@ It does three things, registered by :func:`setup` (listed in ``_config.yml``):
 - **The coverage page.** While Sphinx reads the executed chapters it collects, per page,
   the check tables that :class:`bookkit.CheckTable` rendered (their rows travel as JSON in
   the table's ``data-checks`` attribute). The directive ``coverage-table`` (used on
-  ``book/coverage.md``) is replaced, once every page has been read, by two tables: every
-  textbook figure 5.1-5.32 with a link to the page that regenerates it (or "missing"), and
-  every checked number with its verdict.
+  ``book/coverage.md``) is replaced, once every page has been read, by the tables of
+  :mod:`bookkit.coverage`: every textbook figure 5.1-5.32 with the page that regenerates it
+  and what pins its data, and every checked value with its source and verdict. The
+  directive ``errata-table`` (on ``book/errata.md``) lists every erratum entry.
 - **No stale outputs.** When the source of the packages changed since the last build
   (:func:`bookkit.package_hash.package_hash`), the notebook cache is emptied
   (:func:`bookkit.cache.fresh_cache`) and every notebook is marked outdated, since Sphinx
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import html
 import json
+import pathlib
 import re
 from typing import Any
 
@@ -28,12 +30,11 @@ from sphinx.application import Sphinx
 from sphinx.environment import BuildEnvironment
 from sphinx.util.docutils import SphinxDirective
 
+from bookkit import coverage
 from bookkit.cache import fresh_cache
 from bookkit.package_hash import package_hash
 
-__all__ = ["setup"]
-
-N_FIGURES = 32
+__all__ = ["figure_pins", "setup"]
 
 #: A check table as CheckTable.to_html renders it; its rows travel as JSON in data-checks.
 CHECK_TABLE_HTML = re.compile(r'<table class="osc-checks" data-checks="([^"]*)"')
@@ -41,6 +42,10 @@ CHECK_TABLE_HTML = re.compile(r'<table class="osc-checks" data-checks="([^"]*)"'
 
 class coverage_placeholder(nodes.General, nodes.Element):  # docutils names nodes in lower case
     """Replaced by the coverage tables when the doctree is resolved."""
+
+
+class errata_placeholder(nodes.General, nodes.Element):
+    """Replaced by the table of errata when the doctree is resolved."""
 
 
 class CoverageTable(SphinxDirective):
@@ -52,6 +57,37 @@ class CoverageTable(SphinxDirective):
         return [coverage_placeholder()]
 
 
+class ErrataTable(SphinxDirective):
+    """``errata-table``: every erratum entry of the book's check tables."""
+
+    has_content = False
+
+    def run(self) -> list[nodes.Node]:
+        return [errata_placeholder()]
+
+
+def figure_pins(notebook: dict[str, Any]) -> dict[str, list[str]]:
+    """What pins each figure of a notebook: ``{"fig-5-3": ["check: ...", "test: ..."]}``.
+
+    Read from the figure cell's metadata ``{"oscillators": {"checked_by": [...]}}``.
+
+    Examples
+    --------
+    >>> cell = {"cell_type": "code", "metadata": {
+    ...     "mystnb": {"figure": {"name": "fig-5-3"}},
+    ...     "oscillators": {"checked_by": ["check: period"]}}}
+    >>> figure_pins({"cells": [cell]})
+    {'fig-5-3': ['check: period']}
+    """
+    out = {}
+    for cell in notebook.get("cells", []):
+        meta = cell.get("metadata", {})
+        name = meta.get("mystnb", {}).get("figure", {}).get("name")
+        if name:
+            out[name] = list(meta.get("oscillators", {}).get("checked_by", []))
+    return out
+
+
 def _collect_checks(app: Sphinx, doctree: nodes.document) -> None:
     env = app.env
     found = []
@@ -61,120 +97,41 @@ def _collect_checks(app: Sphinx, doctree: nodes.document) -> None:
     if found:
         store = env.__dict__.setdefault("osc_checks", {})
         store[env.docname] = found
+    source = pathlib.Path(env.doc2path(env.docname))
+    if source.suffix == ".ipynb":
+        pins = figure_pins(json.loads(source.read_text(encoding="utf-8")))
+        if pins:
+            env.__dict__.setdefault("osc_pins", {})[env.docname] = pins
+
+
+_STORES = ("osc_checks", "osc_pins")
 
 
 def _purge(app: Sphinx, env: BuildEnvironment, docname: str) -> None:
-    env.__dict__.setdefault("osc_checks", {}).pop(docname, None)
+    for name in _STORES:
+        env.__dict__.setdefault(name, {}).pop(docname, None)
 
 
 def _merge(app: Sphinx, env: BuildEnvironment, docnames: Any, other: BuildEnvironment) -> None:
-    store = env.__dict__.setdefault("osc_checks", {})
-    store.update(getattr(other, "osc_checks", {}))
-
-
-def _row(*cells: nodes.Node | str) -> nodes.row:
-    row = nodes.row()
-    for cell in cells:
-        entry = nodes.entry()
-        para = nodes.paragraph()
-        para += cell if isinstance(cell, nodes.Node) else nodes.Text(str(cell))
-        entry += para
-        row += entry
-    return row
-
-
-def _table(header: list[str], rows: list[nodes.row], widths: list[int]) -> nodes.table:
-    table = nodes.table(classes=["osc-coverage"])
-    group = nodes.tgroup(cols=len(header))
-    for w in widths:
-        group += nodes.colspec(colwidth=w)
-    thead = nodes.thead()
-    thead += _row(*header)
-    group += thead
-    body = nodes.tbody()
-    for r in rows:
-        body += r
-    group += body
-    table += group
-    return table
-
-
-def _link(app: Sphinx, fromdoc: str, todoc: str, anchor: str, text: str) -> nodes.reference:
-    uri = app.builder.get_relative_uri(fromdoc, todoc)
-    if anchor:
-        uri += "#" + anchor
-    return nodes.reference("", text, internal=True, refuri=uri)
-
-
-def _title(env: BuildEnvironment, docname: str) -> str:
-    title = env.titles.get(docname)
-    return title.astext() if title is not None else docname
-
-
-def figure_rows(app: Sphinx, fromdoc: str) -> tuple[list[nodes.row], int]:
-    """One row per textbook figure: label, caption, page, status."""
-    labels = app.env.domaindata["std"]["labels"]
-    rows, done = [], 0
-    for n in range(1, N_FIGURES + 1):
-        key = f"fig-5-{n}"
-        if key in labels:
-            docname, anchor, caption = labels[key]
-            done += 1
-            rows.append(_row(f"Fig. 5.{n}", caption or "",
-                             _link(app, fromdoc, docname, anchor, _title(app.env, docname)),
-                             "regenerated"))
-        else:
-            rows.append(_row(f"Fig. 5.{n}", "", "", "missing"))
-    return rows, done
-
-
-def check_rows(app: Sphinx, fromdoc: str) -> tuple[list[nodes.row], int, int]:
-    """One row per checked number, in the order of the table of contents."""
-    store: dict[str, list[dict[str, Any]]] = getattr(app.env, "osc_checks", {})
-    order = {doc: i for i, doc in enumerate(_toc_order(app))}
-    rows, total, passed = [], 0, 0
-    for docname in sorted(store, key=lambda d: (order.get(d, 10**6), d)):
-        for table in store[docname]:
-            for e in table["entries"]:
-                total += 1
-                passed += bool(e["passed"])
-                textbook = e["textbook"] + (f" (erratum: {e['erratum']})" if e["erratum"] else "")
-                rows.append(_row(_link(app, fromdoc, docname, "", _title(app.env, docname)),
-                                 e["name"], textbook, e["computed"], e["tolerance"],
-                                 "pass" if e["passed"] else "FAIL"))
-    return rows, total, passed
-
-
-def _toc_order(app: Sphinx) -> list[str]:
-    """Documents in reading order (the toctree), falling back to alphabetical."""
-    env = app.env
-    root = app.config.root_doc
-    seen: list[str] = []
-
-    def walk(doc: str) -> None:
-        if doc in seen:
-            return
-        seen.append(doc)
-        for child in env.toctree_includes.get(doc, []):
-            walk(child)
-
-    walk(root)
-    return seen + sorted(set(env.found_docs) - set(seen))
+    for name in _STORES:
+        env.__dict__.setdefault(name, {}).update(getattr(other, name, {}))
 
 
 def _resolve(app: Sphinx, doctree: nodes.document, fromdoc: str) -> None:
     for node in list(doctree.findall(coverage_placeholder)):
-        frows, done = figure_rows(app, fromdoc)
-        crows, total, passed = check_rows(app, fromdoc)
-        out: list[nodes.Node] = []
-        out.append(nodes.paragraph(text=(
-            f"Figures: {done} of {N_FIGURES} textbook figures regenerated. "
-            f"Checks: {passed} of {total} checked values pass.")))
-        out.append(_table(["figure", "caption", "regenerated on", "status"], frows,
-                          [8, 60, 24, 10]))
-        out.append(_table(["page", "check", "textbook", "computed", "tolerance", "verdict"],
-                          crows, [20, 34, 16, 16, 10, 6]))
-        node.replace_self(out)
+        frows, done = coverage.figure_rows(app, fromdoc)
+        node.replace_self([
+            nodes.paragraph(text=coverage.summary(app, done)),
+            coverage.table(["figure", "caption", "regenerated on", "data checked by"], frows,
+                           [8, 40, 20, 32]),
+            coverage.table(["page", "check", "source", "textbook or reference value",
+                            "computed", "tolerance", "verdict"],
+                           coverage.check_rows(app, fromdoc), [16, 30, 9, 15, 14, 10, 6]),
+        ])
+    for node in list(doctree.findall(errata_placeholder)):
+        node.replace_self(coverage.table(
+            ["where in the textbook", "the textbook prints", "corrected", "proved on",
+             "check"], coverage.errata_rows(app, fromdoc), [18, 22, 22, 18, 20]))
 
 
 def _dedupe_scripts(app: Sphinx, pagename: str, templatename: str, context: dict[str, Any],
@@ -231,17 +188,20 @@ def setup(app: Sphinx) -> dict[str, Any]:
     >>> class App:  # records what the extension registers
     ...     def __init__(self):
     ...         self.events = []
+    ...         self.directives = []
     ...     def add_node(self, node): pass
-    ...     def add_directive(self, name, cls): self.directive = name
+    ...     def add_directive(self, name, cls): self.directives.append(name)
     ...     def connect(self, event, handler, priority=500): self.events.append(event)
     >>> app = App()
-    >>> setup(app)["parallel_read_safe"], app.directive
-    (True, 'coverage-table')
+    >>> setup(app)["parallel_read_safe"], app.directives
+    (True, ['coverage-table', 'errata-table'])
     >>> app.events[:3]
     ['doctree-read', 'env-purge-doc', 'env-get-outdated']
     """
     app.add_node(coverage_placeholder)
+    app.add_node(errata_placeholder)
     app.add_directive("coverage-table", CoverageTable)
+    app.add_directive("errata-table", ErrataTable)
     app.connect("doctree-read", _collect_checks)
     app.connect("env-purge-doc", _purge)
     app.connect("env-get-outdated", _outdated_by_package)

@@ -320,10 +320,11 @@ def build_student_edition(
 
 # -- Sphinx extension: keep exercise pages out of the coverage table ------------------------
 def _drop_exercise_checks(app: Any, env: Any) -> list[str]:
-    store = getattr(env, "osc_checks", None)
-    if isinstance(store, dict):
-        for docname in [d for d in store if "exercises/" in d or d.startswith("exercise")]:
-            del store[docname]
+    for name in ("osc_checks", "osc_pins"):  # the checks and the figure pins they name
+        store = getattr(env, name, None)
+        if isinstance(store, dict):
+            for docname in [d for d in store if "exercises/" in d or d.startswith("exercise")]:
+                del store[docname]
     return []
 
 

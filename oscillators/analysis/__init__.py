@@ -8,8 +8,9 @@
 - :mod:`.cycles`: limit cycles with their Floquet multipliers; :mod:`.lienard`: the
   hypotheses of Lienard's theorem;
 - :mod:`.energy_balance`, :mod:`.sticking`, :mod:`.belt_cycle`: energy per turn and
-  trapping regions, stick phases, the stick-slip cycle; :mod:`.signal`: a frequency
-  measured off a simulated signal.
+  trapping regions, stick phases, the stick-slip cycle; :mod:`.regularised_friction`: the
+  belt oscillator with its friction jump smoothed, to cross-check sticking;
+  :mod:`.signal`: a frequency measured off a simulated signal.
 
 Examples
 --------
@@ -79,8 +80,10 @@ from oscillators.analysis.lienard import (
 )
 from oscillators.analysis.manifolds import Separatrices, separatrices
 from oscillators.analysis.period import period
+from oscillators.analysis.regularised_friction import RegularisedRun, regularised_run
 from oscillators.analysis.signal import measured_frequency
 from oscillators.analysis.sticking import stick_intervals, sticky_set
+from oscillators.analysis.swing_circles import SwingCircles, swing_circles
 
 __all__ = [
     "Branch",
@@ -97,9 +100,11 @@ __all__ = [
     "NoCycleError",
     "PendulumSolution",
     "PhaseCurve",
+    "RegularisedRun",
     "ReturnMap",
     "Separatrices",
     "StickSlipCycle",
+    "SwingCircles",
     "TrappingRegion",
     "TurnEnergy",
     "classify",
@@ -123,6 +128,7 @@ __all__ = [
     "pendulum_period",
     "period",
     "phase_curve",
+    "regularised_run",
     "return_map",
     "scan_equilibria",
     "separatrices",
@@ -130,6 +136,7 @@ __all__ = [
     "stick_intervals",
     "stick_slip_cycle",
     "sticky_set",
+    "swing_circles",
     "trapping_region",
     "turning_points",
 ]

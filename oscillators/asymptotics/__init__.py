@@ -6,6 +6,7 @@
   the equation of motion from a Lagrange function;
 - :mod:`.averaging` (with the means, the amplitude law and the cycles of the averaged
   equations in their own modules): ``x'' + x = eps f(x, x')`` for small ``eps``;
+- :mod:`.two_timing`: the reduced functional (5.30) of the two-timing step behind it;
 - :mod:`.relaxation`, :mod:`.waveform`: the slow-fast limit for large ``mu``;
 - :mod:`.accuracy`, :mod:`.cycle_family`, :mod:`.envelope`: the truncations against
   exact or numerical solutions.
@@ -46,6 +47,7 @@ from oscillators.asymptotics.relaxation import (
     relaxation,
     relaxation_system,
 )
+from oscillators.asymptotics.two_timing import TwoTimingFunctional, two_timing_functional
 from oscillators.asymptotics.variational import (
     VariationalResult,
     VariationalStep,
@@ -69,6 +71,7 @@ __all__ = [
     "RelaxationResult",
     "RelaxationWaveform",
     "SlowBranch",
+    "TwoTimingFunctional",
     "VariationalResult",
     "VariationalStep",
     "action_integrand",
@@ -85,6 +88,7 @@ __all__ = [
     "relaxation",
     "relaxation_system",
     "relaxation_waveform",
+    "two_timing_functional",
     "variational",
     "vdp_period_series",
 ]
