@@ -1,9 +1,11 @@
 """The answer cells of the student edition, and the checker parameters they use.
 
 For each question that :data:`oscillators.teaching.check.QUESTIONS` registers for an
-exercise, the student edition shows the question (markdown), a code cell
-``answer = None  # your answer: ...`` and a code cell that prints the checker's verdict;
-with ``None`` the checker says "no answer yet", so the edition builds. An instructor may
+exercise, the student edition shows the question (markdown), a code cell that first
+clears the question's own answer variable and then sets it,
+``answer_5_3_period = None  # your answer: ...``, and a code cell that prints the checker's
+verdict on that variable; with ``None`` the checker says "no answer yet", so the edition
+builds. An instructor may
 change the checkers' parameters for a term (``--set 5.3:eps=0.2``, see
 :func:`apply_settings`); the questions then show the new values.
 
@@ -14,7 +16,7 @@ Examples
 >>> print(next(c for c in cells if c["id"] == "student-5-3-period-c")["source"])
 import oscillators as osc
 <BLANKLINE>
-print(osc.check.exercise_5_3_period(answer, eps=0.2, x0=1.0))
+print(osc.check.exercise_5_3_period(answer_5_3_period, eps=0.2, x0=1.0))
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from typing import Any
 from bookkit.notebooks import code_cell, markdown_cell
 from oscillators.teaching import check
 
-__all__ = ["apply_settings", "exercise_number", "question_cells"]
+__all__ = ["answer_variable", "apply_settings", "exercise_number", "question_cells"]
 
 Cell = dict[str, Any]
 
@@ -54,12 +56,29 @@ def _param_text(params: Mapping[str, Any]) -> str:
     return ", ".join(f"`{k} = {v!r}`" for k, v in params.items())
 
 
+def answer_variable(exercise: str, key: str) -> str:
+    """The answer variable of one question, e.g. ``answer_5_9_a_eta``.
+
+    Each question has its own variable, so that a checker never judges the answer to another
+    question (nor, since the answer cell clears it first, a value left over when the
+    student's line fails).
+
+    Examples
+    --------
+    >>> answer_variable("5.9", "a-eta")
+    'answer_5_9_a_eta'
+    """
+    return "answer_" + re.sub(r"\W", "_", f"{exercise}_{key}".replace(".", "_"))
+
+
 def question_cells(exercise: str, questions: Sequence[check.Question],
                    changed: Mapping[str, Mapping[str, Any]] | None = None) -> list[Cell]:
     """The cells inserted for the questions of one exercise.
 
-    An introduction, then per question: the question (markdown), the answer cell
-    ``answer = None  # your answer: ...`` and the cell that prints the checker's verdict,
+    An introduction, then per question: the question (markdown), the answer cell (it clears
+    the question's variable :func:`answer_variable` with ``...``, then
+    ``answer_5_9_a_eta = None  # your answer: ...``) and the cell that prints the checker's
+    verdict on that variable,
     written with the book's one import form, ``import oscillators as osc``.
     ``changed`` maps a question key to the parameters that differ from the registry's
     defaults; they are pointed out, since the exercise statement may still show the old ones.
@@ -67,12 +86,12 @@ def question_cells(exercise: str, questions: Sequence[check.Question],
     Examples
     --------
     >>> cells = question_cells("5.9", check.QUESTIONS["5.9"])
-    >>> len(cells), cells[2]["source"].split("  #")[0]
-    (7, 'answer = None')
+    >>> len(cells), [line.split("  #")[0] for line in cells[2]["source"].splitlines()]
+    (7, ['answer_5_9_a_eta = ...', 'answer_5_9_a_eta = None'])
     >>> print(cells[3]["source"])
     import oscillators as osc
     <BLANKLINE>
-    print(osc.check.exercise_5_9_a_eta(answer, f='(1 - v**2/3)*v'))
+    print(osc.check.exercise_5_9_a_eta(answer_5_9_a_eta, f='(1 - v**2/3)*v'))
     """
     if not questions:
         return []
@@ -95,12 +114,29 @@ def question_cells(exercise: str, questions: Sequence[check.Question],
             text += (f"\n\n```{{note}}\nFor this course the values {_param_text(changed[q.key])} "
                      "differ from the exercise statement above: use these.\n```")
         fmt = q.answer_format.replace("`", "")
+        name = answer_variable(exercise, q.key)
         cells.append(markdown_cell(text, f"student-{slug}-{q.key}-q", ["student-question"]))
-        cells.append(code_cell(f"answer = None  # your answer: {fmt}",
+        cells.append(code_cell(f"{name} = ...  # cleared first: if the next line fails, the "
+                               f"checker finds no answer, not an old one\n"
+                               f"{name} = None  # your answer: {fmt}",
                                f"student-{slug}-{q.key}-a", ["student-answer"]))
-        cells.append(code_cell(f"import oscillators as osc\n\nprint({q.call()})",
+        cells.append(code_cell(f"import oscillators as osc\n\nprint({q.call(name)})",
                                f"student-{slug}-{q.key}-c", ["student-check"]))
     return cells
+
+
+def _typed_value(spec: str, name: str, raw: str, value: Any, default: Any) -> Any:
+    """The value of a setting in the type of the parameter's default: a number for a numeric
+    parameter (a string such as ``'0.2'`` is refused), the text for a formula parameter."""
+    if isinstance(default, str):
+        return value if isinstance(value, str) else raw.strip()
+    if isinstance(default, (int, float)) and not isinstance(default, bool):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            got = f"the string {value!r}" if isinstance(value, str) else (
+                f"a {type(value).__name__}")
+            raise ValueError(f"--set {spec!r}: {name} must be a number (a real number such as "
+                             f"{default!r}), got {got}")
+    return value
 
 
 def apply_settings(
@@ -110,8 +146,9 @@ def apply_settings(
     """Apply parameter settings ``EXERCISE:[QUESTION:]PARAM=VALUE`` to a copy of the registry.
 
     ``5.3:eps=0.2`` sets ``eps`` for every question of Exercise 5.3 that has it,
-    ``5.3:period:eps=0.2`` for one question. The value is read as a Python literal (else
-    kept as a string) and validated by the checker.
+    ``5.3:period:eps=0.2`` for one question. The value is read as a Python literal: a
+    numeric parameter takes only a number (``5.3:eps='0.2'`` is refused), a formula
+    parameter (such as ``f`` or ``g``) the text; the checker then validates it.
 
     Parameters
     ----------
@@ -143,6 +180,10 @@ def apply_settings(
     Traceback (most recent call last):
     ...
     ValueError: --set '5.3:omega=2': no question of Exercise 5.3 has parameter 'omega'
+    >>> apply_settings(["5.3:eps='0.2'"])  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: --set "5.3:eps='0.2'": eps must be a number ... got the string '0.2'
     """
     source = check.QUESTIONS if questions is None else questions
     registry = {ex: list(qs) for ex, qs in source.items()}
@@ -160,6 +201,7 @@ def apply_settings(
         hits = 0
         for i, q in enumerate(registry.get(ex, [])):
             if (key is None or q.key == key) and name in q.params:
+                value = _typed_value(spec, name, raw, value, q.params[name])
                 registry[ex][i] = q.with_params(**{name: value})
                 changed.setdefault(ex, {}).setdefault(q.key, {})[name] = value
                 hits += 1

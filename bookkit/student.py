@@ -9,8 +9,9 @@
    ``remove-from-student``), and the solution directives of the markdown pages;
 2. inserts, where the solution was, the answer cells of the exercise
    (:mod:`bookkit.answers`): for each question that
-   :data:`oscillators.teaching.check.QUESTIONS` registers, the question, a cell
-   ``answer = None  # your answer`` and a cell that prints the checker's verdict;
+   :data:`oscillators.teaching.check.QUESTIONS` registers, the question, a cell that
+   clears and sets the question's own variable (``answer_5_3_period = None  # your
+   answer``) and a cell that prints the checker's verdict on it;
 3. rewrites references to labels that lived only in the removed cells (a figure of a
    solution cited from another page) into plain text, so that ``-n`` still holds;
 4. marks the edition in the introduction and on the coverage page, drops the launch
@@ -193,6 +194,29 @@ def _student_config(path: Path) -> None:
                     encoding="utf-8")
 
 
+def _check_out(root: Path, given: Path) -> Path:
+    """The output folder, resolved, after refusing the paths that cannot hold an edition:
+    a symbolic link (it is neither followed nor deleted), a file, and a folder inside the
+    sources (``book/``, which would be copied into itself) or containing them."""
+    if given.is_symlink():
+        raise ValueError(f"out {given} is a symbolic link; give a real folder (a link is "
+                         "neither followed nor deleted)")
+    out = given.resolve()
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"out {out} is a file, not a folder")
+    for parent in out.parents:
+        if parent.exists() and not parent.is_dir():
+            raise ValueError(f"out {out}: {parent} is a file, not a folder")
+    book = root / "book"
+    if out == book or out.is_relative_to(book):
+        raise ValueError(f"out {out} is inside the book sources {book}; give a folder outside "
+                         "them (default: ROOT/_student)")
+    if root.is_relative_to(out):
+        raise ValueError(f"out {out} contains the book's repository {root}; give a folder "
+                         "that does not (default: ROOT/_student)")
+    return out
+
+
 def _prepare_out(out: Path) -> None:
     if out.exists():
         if any(out.iterdir()) and not (out / MARKER_FILE).exists():
@@ -220,7 +244,8 @@ def build_student_edition(
         The repository (with ``book/``, ``_config.yml``, ``_toc.yml``).
     out : path, optional
         Where to write (default ``root/_student``); an existing folder is replaced only if
-        it is a previous student edition.
+        it is a previous student edition. It may not be a symbolic link, a file, or a
+        folder inside ``root/book``.
     build : bool
         Run ``jupyter-book build OUT --builder html FLAGS`` at the end.
     settings : sequence of str
@@ -239,7 +264,8 @@ def build_student_edition(
     ------
     ValueError
         If ``root`` is not the book's repository, ``out`` is a folder that is not a student
-        edition, or a setting is not accepted (:func:`bookkit.answers.apply_settings`).
+        edition, a symbolic link, a file, or inside (or around) the sources, or a setting is not
+        accepted (:func:`bookkit.answers.apply_settings`).
     SolutionMarkerError
         If the solution markers of a notebook or page do not pair up.
 
@@ -258,10 +284,10 @@ def build_student_edition(
     True
     """
     root = Path(root).resolve()
-    out = (root / "_student") if out is None else Path(out).resolve()
     for needed in ("book", "_config.yml", "_toc.yml"):
         if not (root / needed).exists():
             raise ValueError(f"{root} is not the book's repository: {needed} is missing")
+    out = _check_out(root, (root / "_student") if out is None else Path(out).absolute())
     registry, changed = apply_settings(settings)
     _prepare_out(out)
     shutil.copytree(root / "book", out / "book", ignore=shutil.ignore_patterns(

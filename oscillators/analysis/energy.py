@@ -90,6 +90,31 @@ def _dudx(system: System, mass: Callable, x: float) -> float:
     return float(-mass(x) * system.accel(np.asarray(x), np.asarray(0.0)))
 
 
+#: Energies are resolved to this many units in the last place of the energy scale.
+_ROUNDING_ULPS = 8
+
+
+def energy_rounding(energy: float, floor: float, ulps: float = _ROUNDING_ULPS) -> float:
+    """The rounding error of an energy level ``energy`` in a well of bottom ``U = floor``.
+
+    ``ulps`` units in the last place of the larger of ``|energy|`` and ``|floor|``: the
+    turning point where ``U(x) = energy`` is known only as well as ``U`` is evaluated.
+    """
+    scale = max(abs(energy), abs(floor), np.finfo(float).tiny)
+    return ulps * float(np.finfo(float).eps) * scale
+
+
+def slope_and_fall(system: System, mass: Callable, x: float) -> tuple[float, float]:
+    """``|U'(x)|`` and ``-U''(x)`` (positive below a barrier top, by central differences).
+
+    Below a barrier top, ``U'(x)^2 / (2 (-U''(x)))`` estimates how far the top lies above
+    ``U(x)`` (the quadratic model of ``U`` there).
+    """
+    h = 1e-5 * (1.0 + abs(x))
+    fall = (_dudx(system, mass, x - h) - _dudx(system, mass, x + h)) / (2 * h)
+    return abs(_dudx(system, mass, x)), fall
+
+
 def scalar_function(fn: Callable) -> Fn:
     """``fn`` as a function of one float returning a float."""
     return lambda x: float(fn(np.asarray(x, float)))
@@ -136,10 +161,16 @@ def turning_points(system: System, energy: float, around: float = 0.0) -> tuple[
                 f"it lies above the separatrix (the motion is unbounded or a rotation)"
             )
         xt = around + sign * d
-        if at_top or abs(_dudx(system, mass, xt)) <= 1e-14 * max(1.0, abs(energy)):
+        slope, fall = slope_and_fall(system, mass, xt)
+        # below a barrier top closer than the rounding of the energy, the orbit cannot be told
+        # from the separatrix
+        unresolved = fall > 0 and slope * slope / (2 * fall) <= energy_rounding(energy, u(around))
+        if at_top or slope <= 1e-14 * max(1.0, abs(energy)) or unresolved:
             raise ValueError(
-                f"energy = {energy!r} is the separatrix energy (turning point at the saddle "
-                f"x = {xt:.12g}): the period is infinite"
+                f"energy = {energy!r} is the separatrix energy, to within rounding (turning "
+                f"point at the saddle x = {xt:.12g}): the period is infinite, or too long to "
+                f"resolve; energies must lie below the separatrix by more than "
+                f"{energy_rounding(energy, u(around)):.2g}"
             )
         out.append(xt)
     return out[0], out[1]

@@ -77,6 +77,11 @@ class TurnEnergy:
         return self.a1 > self.a0
 
 
+#: The most evaluations of the equation of motion that one turn may take (the bounded-work
+#: rule; the book's turns take a few thousand).
+MAX_EVALS = 50_000
+
+
 def _require_smooth(system: System) -> None:
     val.system("system", system)
     if not system.smooth:
@@ -108,13 +113,14 @@ def energy_per_turn(
     system : System
         A smooth oscillator with a potential, turning clockwise around ``(center, 0)``.
     a0 : float
-        The starting turning point, > ``center``.
+        The starting turning point, > ``center``, with ``|a0| <= 1e6``
+        (:data:`oscillators.core.validate.MAX_MAGNITUDE`).
     center : float
-        The equilibrium the orbit turns around.
+        The equilibrium the orbit turns around, ``|center| <= 1e6``.
     rtol : float
         Relative tolerance of the DOP853 integration (``atol = rtol / 100``).
     max_time : float
-        Longest time allowed for the turn, > 0.
+        Longest time allowed for the turn, in ``(0, 1e4]``.
     n_points : int
         Number of samples of the arc (>= 2).
 
@@ -136,16 +142,22 @@ def energy_per_turn(
     (False, -1.6752)
     """
     _require_smooth(system)
-    center = val.finite("center", center)
-    a0 = val.finite("a0", a0)
+    center = val.magnitude("center", center)
+    a0 = val.magnitude("a0", a0)
     if a0 <= center:
         raise ValueError(f"a0 must be > center = {center:g}, got {a0!r}")
     rtol = val.in_range("rtol", rtol, 1e-13, 1e-3)
-    max_time = val.positive("max_time", max_time)
+    max_time = val.in_range("max_time", max_time, 0.0, val.MAX_SPAN, low_open=True)
     n_points = val.integer("n_points", n_points, 2)
     accel = system.accel
 
+    evals = [0]
+
     def rhs(t: float, z: Array) -> list[float]:
+        evals[0] += 1  # the bounded-work rule: a turn that needs too many steps is refused
+        if evals[0] > MAX_EVALS:
+            raise ValueError(f"a0 = {a0:g}: the turn needs more than {MAX_EVALS} evaluations "
+                             "of the equation of motion; choose a smaller amplitude a0")
         x, v = z[0], z[1]
         a = float(accel(x, v))
         return [v, a, v * (a - float(accel(x, 0.0)))]
@@ -244,7 +256,7 @@ def trapping_region(
     system : System
         A smooth self-excited oscillator (see :func:`energy_per_turn`).
     inner, outer : float
-        Starting turning points, ``center < inner < outer``.
+        Starting turning points, ``center < inner < outer``, each of magnitude <= 1e6.
     center, rtol
         As in :func:`energy_per_turn`.
 
@@ -261,8 +273,8 @@ def trapping_region(
     >>> region.traps, bool(region.contains(2.0, 0.0)), bool(region.contains(0.1, 0.0))
     (True, True, False)
     """
-    inner = val.finite("inner", inner)
-    outer = val.finite("outer", outer)
+    inner = val.magnitude("inner", inner)
+    outer = val.magnitude("outer", outer)
     if not outer > inner:
         raise ValueError(f"outer must be > inner = {inner:g}, got {outer!r}")
     return TrappingRegion(inner=energy_per_turn(system, inner, center=center, rtol=rtol),

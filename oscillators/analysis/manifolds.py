@@ -167,6 +167,7 @@ def separatrices(
     val.system("system", system, smooth=True)
     x = val.finite("x", x)
     t_end, offset = val.positive("t_end", t_end), val.positive("offset", offset)
+    val.time_span(0.0, t_end)  # the bounded-work rule of simulate, checked up front
     n_points = val.integer("n_points", n_points, low=2)
     acc = float(system.accel(np.asarray(x), np.asarray(0.0)))
     if abs(acc) > 1e-9 * (1 + abs(x)):

@@ -16,24 +16,45 @@ True
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable
 
 import numpy as np
-from scipy.integrate import quad
+from scipy.integrate import IntegrationWarning, quad
 from scipy.optimize import minimize_scalar
 
 from oscillators.analysis.energy import (
     energy_form,
+    energy_rounding,
     require_conservative,
     scalar_function,
+    slope_and_fall,
     turning_points,
 )
 from oscillators.core import validate as val
 from oscillators.core.system import System
 
-__all__ = ["period"]
+__all__ = ["PeriodAccuracyWarning", "period"]
 
 Fn = Callable[[float], float]
+
+#: :func:`period` warns when its estimated relative error exceeds this.
+ACCURACY_RTOL = 1e-8
+
+
+class PeriodAccuracyWarning(UserWarning):
+    """The period could not be computed to ``ACCURACY_RTOL`` (an orbit next to a separatrix).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import oscillators as osc
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     t = period(osc.pendulum(), amplitude=np.pi * (1 - 1e-7))
+    >>> [w.category.__name__ for w in caught]
+    ['PeriodAccuracyWarning']
+    """
 
 
 # -- the period, Eq. (5.3) ------------------------------------------------------------
@@ -41,8 +62,13 @@ _GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(24)
 _GL_NODES, _GL_WEIGHTS = (_GL_NODES + 1) / 2, _GL_WEIGHTS / 2  # on [0, 1]
 
 
-def _half_time(system: System, mass: Callable, x_t: float, x_c: float) -> float:
+def _half_time(
+    system: System, mass: Callable, x_t: float, x_c: float
+) -> tuple[float, float, str | None]:
     """Time from ``x_c`` to the turning point ``x_t``, with ``x = x_t - sign s^2``.
+
+    Returns the time, the error estimate of the quadrature and the message of its
+    ``IntegrationWarning`` (None if there was none).
 
     ``E - U(x)`` is evaluated as ``s^2 * sign * integral_0^1 U'(x_t - sign s^2 w) dw``
     (Gauss-Legendre), so that it keeps full relative accuracy next to the turning point
@@ -57,8 +83,30 @@ def _half_time(system: System, mass: Callable, x_t: float, x_c: float) -> float:
         x = x_t - sign * s * s
         return 2.0 / math.sqrt(2.0 * rate / float(mass(np.asarray(x))))
 
-    res, _ = quad(integrand, 0.0, math.sqrt(abs(x_t - x_c)), epsabs=0.0, epsrel=1e-13, limit=400)
-    return res
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", IntegrationWarning)
+        res, err = quad(
+            integrand, 0.0, math.sqrt(abs(x_t - x_c)), epsabs=0.0, epsrel=1e-13, limit=400
+        )
+    issues = [str(w.message).split(".")[0] for w in caught if w.category is IntegrationWarning]
+    for w in caught:  # pass any other warning on
+        if w.category is not IntegrationWarning:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return res, err, (issues[0] if issues else None)
+
+
+def _rounding_error(system: System, mass: Callable, x_t: float, spread: float) -> float:
+    """Error of the period from a turning point ``x_t`` found where ``U = E`` (to ``spread``).
+
+    ``x_t`` is off by about ``spread / |U'(x_t)|``; below a barrier top (``-U'' = c > 0``)
+    the time spent near it is about ``sqrt(M / c) log(c / |U'|)`` on each of the two passes,
+    so the period is off by ``2 sqrt(M c) spread / U'^2``. Elsewhere the effect is of the
+    order of ``spread / E`` and negligible.
+    """
+    slope, fall = slope_and_fall(system, mass, x_t)
+    if not fall > 0:
+        return 0.0
+    return 2.0 * math.sqrt(float(mass(np.asarray(x_t))) * fall) * spread / slope**2
 
 
 def _bottom(u: Fn, x_m: float, x_M: float, around: float) -> float:
@@ -105,6 +153,14 @@ def period(
     centre : float
         The centre (bottom of the well) the orbit surrounds.
 
+    Warns
+    -----
+    PeriodAccuracyWarning
+        When the estimated relative error exceeds ``ACCURACY_RTOL`` (1e-8): next to a
+        separatrix the period depends on the turning points more steeply than double
+        precision resolves them. An orbit closer to the separatrix than the rounding of its
+        energy is refused with a ``ValueError``, as is the separatrix itself.
+
     Examples
     --------
     >>> import oscillators as osc
@@ -126,6 +182,7 @@ def period(
     u = scalar_function(pot)
     if energy is not None:
         x_m, x_M = turning_points(system, energy, around=centre)
+        release = None
     else:
         if amplitude is not None:
             amplitude = val.nonnegative("amplitude", amplitude)
@@ -139,7 +196,23 @@ def period(
         x_m, x_M = _release_orbit(system, u, release, centre, given[0])
     x_c = _bottom(u, x_m, x_M, centre)
     halves = [_half_time(system, mass, x_t, x_c) for x_t in (x_m, x_M)]
-    return 2.0 * (halves[0] + halves[1])
+    t = 2.0 * (halves[0][0] + halves[1][0])
+    spread = energy_rounding(u(x_M if release is None else release), u(x_c), ulps=2)
+    error = 2.0 * (halves[0][1] + halves[1][1]) + sum(
+        _rounding_error(system, mass, x_t, spread) for x_t in (x_m, x_M) if x_t != release
+    )
+    issues = [h[2] for h in halves if h[2] is not None]
+    if error > ACCURACY_RTOL * t or issues:
+        warnings.warn(
+            f"period: the orbit with turning points {x_m:.12g} and {x_M:.12g} passes close to "
+            f"a separatrix, where the period grows without bound; its estimated relative error "
+            f"is {error / t:.1g} (above {ACCURACY_RTOL:g}: the turning points are known only "
+            f"as well as the energy, to {spread:.1g})"
+            + (f"; the quadrature reports: {issues[0]}" if issues else ""),
+            PeriodAccuracyWarning,
+            stacklevel=2,
+        )
+    return t
 
 
 def _release_orbit(

@@ -27,6 +27,10 @@ _CHUNK = 256  # samples per chunk when walking outwards from the bottom of a wel
 
 _REACH = 1e6  # how far (in units of the coordinate) a well is searched for a wall
 
+#: A barrier top within this many units of rounding (relative to ``max(1, |energy|)``) of
+#: the energy counts as the top itself (the energy of a separatrix).
+_TOP_ULPS = 8
+
 
 def search_reach(system: System) -> float:
     """How far from the bottom a well is searched: one turn for an angle, else far."""
@@ -70,7 +74,7 @@ def first_wall(u: Fn, energy: float, start: float, sign: int, reach: float) -> t
     def gap(t: float) -> float:
         return u(start + sign * t) - energy
 
-    tol = 1e-13 * max(1.0, abs(energy))
+    tol = _TOP_ULPS * np.finfo(float).eps * max(1.0, abs(energy))
     window: list[tuple[float, float]] = []
     for d, ud in _samples(u, start, sign, reach):
         if window and not ud < energy:
@@ -80,7 +84,10 @@ def first_wall(u: Fn, energy: float, start: float, sign: int, reach: float) -> t
         if top is not None and top[1] >= energy - tol:
             if top[1] - energy <= tol:
                 return top[0], True
-            return brentq(gap, window[1][0], top[0], xtol=1e-15, rtol=1e-15), False
+            # the wall is on the near side of the refined top: bracket from the last sample
+            # before it (U < energy at every sample so far)
+            near = window[1][0] if window[1][0] < top[0] else window[0][0]
+            return brentq(gap, near, top[0], xtol=1e-15, rtol=1e-15), False
     return math.inf, False
 
 

@@ -33,7 +33,7 @@ from oscillators.asymptotics.relaxation import AsymptoticRangeWarning
 from oscillators.core import validate as val
 from oscillators.core.system import System
 
-__all__ = ["SMALL_MU_MAX", "CycleFamily", "cycle_family", "vdp_period_series"]
+__all__ = ["SMALL_MU_LIMIT", "SMALL_MU_MAX", "CycleFamily", "cycle_family", "vdp_period_series"]
 
 Array = np.ndarray
 
@@ -41,6 +41,11 @@ Array = np.ndarray
 #: Largest ``mu`` for which :func:`vdp_period_series` is used without a warning (its
 #: relative error is about 1 % there, and it grows like ``mu**6``).
 SMALL_MU_MAX = 2.0
+
+#: Largest ``mu`` accepted by :func:`vdp_period_series`: the series runs in powers of
+#: ``mu**2 / 16``, which reaches 1 at ``mu = 4``; beyond it the truncated series is no
+#: approximation at all (at ``mu = 10`` it gives a negative period).
+SMALL_MU_LIMIT = 4.0
 
 
 @dataclass(frozen=True)
@@ -178,14 +183,22 @@ def vdp_period_series(mu: Any, order: int = 2) -> Array | float:
 
     ``T = 2 pi (1 + mu**2/16 - 5 mu**4/3072)`` (``order=2``), or ``2 pi (1 + mu**2/16)``
     (``order=1``); ``order=0`` is ``2 pi``. Warns with
-    :class:`~oscillators.asymptotics.relaxation.AsymptoticRangeWarning` for ``mu > 2``.
+    :class:`~oscillators.asymptotics.relaxation.AsymptoticRangeWarning` for
+    ``2 < mu <= 4`` (:data:`SMALL_MU_MAX` < mu <= :data:`SMALL_MU_LIMIT`), where it is
+    only inaccurate; refuses ``mu > 4``, where the expansion parameter ``mu**2 / 16``
+    exceeds 1 and the truncated series means nothing.
 
     Parameters
     ----------
     mu : float or array
-        ``mu >= 0``.
+        ``0 <= mu <= 4``.
     order : int
         Number of correction terms, 0, 1 or 2.
+
+    Raises
+    ------
+    ValueError
+        For ``mu`` outside ``[0, 4]`` or not finite, or ``order`` not 0, 1 or 2.
 
     Examples
     --------
@@ -198,6 +211,12 @@ def vdp_period_series(mu: Any, order: int = 2) -> Array | float:
     m = val.real_array("mu", mu)
     if not np.all(np.isfinite(m)) or np.any(m < 0):
         raise ValueError(f"mu must be finite and >= 0, got {mu!r}")
+    if np.any(m > SMALL_MU_LIMIT):
+        raise ValueError(
+            f"mu must be <= {SMALL_MU_LIMIT:g} for the small-mu period series, got "
+            f"mu = {np.max(m):g}: the series runs in powers of mu**2/16, which exceeds 1 "
+            "there (use RelaxationResult.period or limit_cycle for larger mu)"
+        )
     if np.any(m > SMALL_MU_MAX):
         warnings.warn(
             f"the small-mu period series is used at mu = {np.max(m):g} > {SMALL_MU_MAX:g}, "

@@ -18,6 +18,7 @@ A ``g`` typed as text is read by the shared whitelist grammar (:mod:`oscillators
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -33,6 +34,11 @@ from oscillators.core.symbols import EPS, TAU, A, X
 __all__ = ["LindstedtResult", "LindstedtSymbols", "lindstedt"]
 
 MAX_ORDER = 40
+
+#: Budget of :func:`work_estimate` accepted by :func:`lindstedt` (a few seconds): ``x**3``
+#: up to order 24, ``x**2`` to order 37, ``x**2 + x**3`` to order 8, ``x**3 + x**5`` to
+#: order 5, ``x**40`` to order 1.
+MAX_WORK = 1e7
 
 
 # ---------------------------------------------------------------------------------------
@@ -101,6 +107,27 @@ def rational_coefficients(g: sp.Expr) -> list[Fraction]:
             raise ValueError(f"g must have rational (or float) coefficients, got {c} in {g}")
         out.append(Fraction(int(c.p), int(c.q)))
     return out
+
+
+def work_estimate(coeffs: list[Fraction], order: int) -> float:
+    """Estimated cost of :func:`_series`: ``order**4 degree**4 A**2 / 3``.
+
+    The products of the powers ``x**p`` (``p <= degree``) over all orders dominate the
+    work; ``A = 1 + order * spread / step`` counts the powers of ``a`` in one harmonic,
+    whose exponents move by ``p - 1`` for each power ``x**p`` of ``g`` (``spread`` and
+    ``step``: the range and the gcd of the differences of these ``p - 1``; ``A = 1`` for a
+    single power). Calibrated on this package's timings: about 1e7 takes a few seconds.
+
+    Examples
+    --------
+    >>> work_estimate([Fraction(0), Fraction(0), Fraction(0), Fraction(1)], 16)   # x**3
+    1769472.0
+    """
+    exps = [p - 1 for p, c in enumerate(coeffs) if c]
+    degree = max(len(coeffs) - 1, 1)
+    step = math.gcd(*(e - exps[0] for e in exps)) if len(exps) > 1 else 0
+    spread = (max(exps) - min(exps)) // step if step else 0
+    return float(order**4 * degree**4 * (1 + order * spread) ** 2 / 3)
 
 
 def _series(coeffs: list[Fraction], order: int) -> tuple[list[LPoly], list[CosSeries]]:
@@ -314,8 +341,11 @@ def lindstedt(g: Any, order: int) -> LindstedtResult:
     Raises
     ------
     ValueError
-        If ``g`` is not a polynomial in ``x`` alone with rational coefficients, or if
-        ``order`` is not an integer in [1, 40].
+        If ``g`` is not a polynomial in ``x`` alone with rational coefficients, if
+        ``order`` is not an integer in [1, 40], or if the estimated work
+        (:func:`work_estimate`, growing like ``order**4 degree**4``) exceeds
+        :data:`MAX_WORK` = 1e7, a few seconds: e.g. ``x**3`` is accepted to order 24,
+        ``x**3 + x**5`` to order 5, ``x**40`` to order 1.
 
     Examples
     --------
@@ -332,6 +362,14 @@ def lindstedt(g: Any, order: int) -> LindstedtResult:
         raise ValueError(f"order must be an integer in [1, {MAX_ORDER}], got {order}")
     expr = to_expression(g, {"x": X}, "g")
     coeffs = rational_coefficients(expr)
+    work = work_estimate(coeffs, order)
+    if work > MAX_WORK:
+        raise ValueError(
+            f"lindstedt({sp.expand(expr)}, order={order}) would cost about {work:.1e} "
+            f"rational operations (g of degree {len(coeffs) - 1}), beyond the budget "
+            f"{MAX_WORK:.0e} (a few seconds): lower order (the work grows like "
+            "order**4 degree**4, and faster when g mixes several powers)"
+        )
     w, y = _series(coeffs, order)
     inv = _inverse_series(w)
     omega_terms = [_lp_expr(wk) * EPS**k for k, wk in enumerate(w)]

@@ -144,12 +144,17 @@ def _dense(sol: Any, n: int, single: bool) -> Callable[[Any], Array] | None:
     return state_at
 
 
+#: Admissible relative tolerances (below 1e-13 the solver cannot deliver them, above 1e-3
+#: the result is meaningless) and the largest absolute tolerance.
+RTOL_RANGE = (1e-13, 1e-3)
+ATOL_MAX = 1e-3
+
+
 def _require_args(system: Any, t_start: float, t_end: float, rtol: float, atol: float) -> None:
     val.system("system", system)
-    if not t_end > t_start:
-        raise ValueError(f"t_end must be > t_start = {t_start}, got {t_end}")
-    val.positive("rtol", rtol)
-    val.positive("atol", atol)
+    val.time_span(t_start, t_end)
+    val.in_range("rtol", rtol, RTOL_RANGE[0], RTOL_RANGE[1])
+    val.in_range("atol", atol, 0.0, ATOL_MAX, low_open=True)
 
 
 def simulate(
@@ -176,7 +181,8 @@ def simulate(
     y0 : pair or array of shape (n, 2)
         Initial state ``(x0, v0)``, or ``n`` of them integrated together in one call.
     t_end : float
-        Final time, > ``t_start``.
+        Final time, > ``t_start``, with ``t_end - t_start <= 1e4`` (the bounded-work rule
+        :data:`oscillators.core.validate.MAX_SPAN`).
     t_eval : array, optional
         Output times (increasing, within ``[t_start, t_end]``); overrides ``n_points``.
     n_points : int or None
@@ -192,7 +198,7 @@ def simulate(
         A ``solve_ivp`` method. By default DOP853, or Radau with the analytic Jacobian
         when ``system.is_stiff``.
     rtol, atol : float
-        Tolerances, > 0.
+        Tolerances: ``rtol`` in ``[1e-13, 1e-3]``, ``atol`` in ``(0, 1e-3]``.
     dense : bool
         Keep the dense output as ``Trajectory.sol``.
     t_start : float
@@ -219,6 +225,7 @@ def simulate(
     """
     t_start, t_end = val.finite("t_start", t_start), val.finite("t_end", t_end)
     _require_args(system, t_start, t_end, rtol, atol)
+    rtol, atol = float(rtol), float(atol)
     if max_step != np.inf:
         max_step = val.positive("max_step", max_step)
     y0 = val.state("y0", y0)

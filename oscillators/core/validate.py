@@ -17,7 +17,22 @@ __all__ = []
 
 
 def finite(name: str, value: float) -> float:
-    """Return ``value`` as a float, or raise if it is not a finite real number."""
+    """Return ``value`` as a float, or raise if it is not a finite real number.
+
+    The one rule for every numeric parameter: ints, floats, NumPy and SymPy numbers are
+    accepted; booleans and strings (even numeric ones such as ``"0.5"``) are refused.
+
+    Examples
+    --------
+    >>> finite("mu", 2)
+    2.0
+    >>> finite("mu", True)
+    Traceback (most recent call last):
+    ...
+    ValueError: mu must be a finite real number, got True
+    """
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        raise ValueError(f"{name} must be a finite real number, got {value!r}")
     try:
         out = float(value)
     except (TypeError, ValueError):
@@ -61,6 +76,98 @@ def in_range(
         hb = ")" if high_open else "]"
         raise ValueError(f"{name} must lie in {lb}{low}, {high}{hb}, got {value!r}")
     return out
+
+
+#: The most steps, swings or mode switches one call may need (the bounded-work rule): a
+#: request that would need more is refused up front by :func:`bounded_work`.
+MAX_WORK = 10**6
+
+
+def bounded_work(names: str, work: float, what: str, limit: int = MAX_WORK) -> None:
+    """Raise unless the estimated amount of ``work`` (in units of ``what``) is <= ``limit``.
+
+    ``names`` lists the parameters whose magnitude sets the work, so that the message
+    says which ones to shrink (NaN or infinite work counts as too much).
+
+    Examples
+    --------
+    >>> bounded_work("x0, c0", 10.0, "swings")
+    >>> bounded_work("x0, c0", 1e17, "swings")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: x0, c0 would need about 1e+17 swings, more than the limit 1000000 ...
+    """
+    if not work <= limit:  # also catches NaN
+        raise ValueError(f"{names} would need about {work:.3g} {what}, more than the limit "
+                         f"{limit} (bounded work): these {names} are outside the admissible range")
+
+
+#: The longest time span ``t_end - t_start`` (in units of ``1/omega0``) one integration
+#: may cover (about 1600 periods): longer runs are refused up front by :func:`time_span`.
+MAX_SPAN = 1e4
+
+
+def time_span(t_start: float, t_end: float, limit: float = MAX_SPAN) -> tuple[float, float]:
+    """Return finite ``(t_start, t_end)`` with ``0 < t_end - t_start <= limit``, or raise.
+
+    Examples
+    --------
+    >>> time_span(0, 10)
+    (0.0, 10.0)
+    >>> time_span(0, 1e300)
+    Traceback (most recent call last):
+    ...
+    ValueError: t_end - t_start must lie in (0, 10000.0] (bounded work), got 1e+300 - 0
+    """
+    t0 = finite("t_start", t_start)
+    t1 = finite("t_end", t_end)
+    if not t1 > t0:
+        raise ValueError(f"t_end must be > t_start = {t0:g}, got {t_end!r}")
+    if not t1 - t0 <= limit:
+        raise ValueError(f"t_end - t_start must lie in (0, {limit}] (bounded work), got "
+                         f"{t1:g} - {t0:g}")
+    return t0, t1
+
+
+#: The largest magnitude of an initial state or amplitude the integrators accept.
+MAX_MAGNITUDE = 1e6
+
+
+def magnitude(name: str, value: float, limit: float = MAX_MAGNITUDE) -> float:
+    """Return ``value`` as a float, or raise unless ``|value| <= limit``.
+
+    Examples
+    --------
+    >>> magnitude("a0", 2.0)
+    2.0
+    >>> magnitude("a0", 1e300)
+    Traceback (most recent call last):
+    ...
+    ValueError: a0 must lie in [-1000000.0, 1000000.0], got 1e+300
+    """
+    out = finite(name, value)
+    if not abs(out) <= limit:
+        raise ValueError(f"{name} must lie in [{-limit}, {limit}], got {out!r}")
+    return out
+
+
+#: The largest frequency-like parameter whose square is still a finite float.
+MAX_RATE = 1e150
+
+
+def rate(name: str, value: float) -> float:
+    """Return ``value`` as a float, or raise unless ``0 < value <= MAX_RATE`` (squarable).
+
+    Examples
+    --------
+    >>> rate("omega0", 2)
+    2.0
+    >>> rate("omega0", 1e200)
+    Traceback (most recent call last):
+    ...
+    ValueError: omega0 must lie in (0.0, 1e+150], got 1e+200
+    """
+    return in_range(name, value, 0.0, MAX_RATE, low_open=True)
 
 
 def integer(name: str, value: int, low: int | None = None) -> int:

@@ -48,13 +48,18 @@ def hoop_levels(omega: float) -> list[float]:
     --------
     >>> [round(e, 4) for e in hoop_levels(0.5)]
     [-0.3375, -0.7375, 1.0625, 1.3625]
+    >>> [round(e, 4) for e in hoop_levels(1.0)]  # the bifurcation: a degenerate bottom
+    [-0.15, -0.55, 1.25, 1.55]
     """
     from oscillators.analysis.energy import critical_points
     from oscillators.models.conservative import rotating_hoop
 
     points = critical_points(rotating_hoop(omega), (-np.pi - 0.5, np.pi + 0.5))
-    bottom = min(p.energy for p in points if p.kind == "centre")
-    saddles = sorted({round(p.energy, 12) for p in points if p.kind == "saddle"})
+    # the deepest well; at omega = 1 (the bifurcation) the bottom theta = 0 is a degenerate
+    # minimum (U - U(0) ~ theta**4/8) that the linear test reports as a saddle, not a centre
+    bottom = min(p.energy for p in points)
+    saddles = sorted({round(p.energy, 12) for p in points
+                      if p.kind == "saddle" and round(p.energy, 12) > round(bottom, 12)})
     if not saddles:  # pragma: no cover - the hoop always has a saddle at theta = pi
         raise ValueError("no saddle found on the hoop")
     low = saddles[0]

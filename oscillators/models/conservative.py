@@ -129,7 +129,7 @@ def pendulum(omega0: float = 1.0) -> System:
     >>> s.angle, float(s.potential(np.pi))
     (True, 2.0)
     """
-    w2 = val.positive("omega0", omega0) ** 2
+    w2 = val.rate("omega0", omega0) ** 2
     return System(
         "pendulum",
         lambda x, v: -w2 * np.sin(x) + zeros_of(x, v),
@@ -160,7 +160,7 @@ def rotating_hoop(omega: float) -> System:
     >>> round(float(s.accel(np.arccos(0.25), 0.0)), 12)
     0.0
     """
-    w2 = val.nonnegative("omega", omega) ** 2
+    w2 = val.in_range("omega", omega, 0.0, val.MAX_RATE) ** 2
     return System(
         "rotating hoop",
         lambda x, v: np.sin(x) * (w2 * np.cos(x) - 1.0) + zeros_of(x, v),

@@ -367,10 +367,12 @@ def test_student_notebook_inserts_questions_where_the_solution_was():
     for i, q in enumerate(check.QUESTIONS["5.3"]):
         question, answer, checker = inserted[1 + 3 * i: 4 + 3 * i]
         assert question["cell_type"] == "markdown" and q.text() in _src(question)
-        assert answer["cell_type"] == "code" and _src(answer).startswith("answer = None")
+        name = answers.answer_variable("5.3", q.key)
+        assert answer["cell_type"] == "code" and _src(answer).startswith(f"{name} = ...")
+        assert f"\n{name} = None" in _src(answer)
         assert "student-answer" in answer["metadata"]["tags"]
         assert checker["cell_type"] == "code"
-        assert _src(checker) == f"import oscillators as osc\n\nprint({q.call()})"
+        assert _src(checker) == f"import oscillators as osc\n\nprint({q.call(name)})"
     ids = [c["id"] for c in cells]
     assert len(ids) == len(set(ids))
     nbformat.validate(nbformat.from_dict(nb))
@@ -516,8 +518,10 @@ def test_settings_change_parameters_and_are_pointed_out(tmp_path):
     nb = json.loads((repo / "_student" / "notebooks" / "exercises" /
                      "exercise-5-03.ipynb").read_text())
     text = "\n".join(_src(c) for c in nb["cells"])
-    assert "print(osc.check.exercise_5_3_period(answer, eps=0.2, x0=0.8))" in text
-    assert "print(osc.check.exercise_5_3_energy(answer, eps=0.2, x0=1.0))" in text
+    assert ("print(osc.check.exercise_5_3_period(answer_5_3_period, eps=0.2, x0=0.8))"
+            in text)
+    assert ("print(osc.check.exercise_5_3_energy(answer_5_3_energy, eps=0.2, x0=1.0))"
+            in text)
     assert "from oscillators import check" not in text
     assert "differ from the exercise statement" in text
     assert check.QUESTIONS["5.3"][2].params["eps"] == 0.1  # the registry is untouched

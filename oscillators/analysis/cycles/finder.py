@@ -175,8 +175,8 @@ def limit_cycle(
         guess = flow.lower_bound + 2.0
     a0 = require_section_point("guess", guess, flow)
     xtol, max_iter, n_points = require_iteration(xtol, max_iter, n_points)
-    arc, res, it, msg = newton_cycle(flow, a0, half, t_max, xtol, max_iter)
-    return build_limit_cycle(flow, arc, res, it, msg, n_points)
+    arc, res, it, msg, hyp = newton_cycle(flow, a0, half, t_max, xtol, max_iter)
+    return build_limit_cycle(flow, arc, res, it, msg, n_points, hyperbolic=hyp)
 
 
 def limit_cycles(
@@ -259,6 +259,8 @@ def limit_cycles(
             continue  # already bracketed by the previous interval
         a0 = grid[k] - g0 * (grid[k + 1] - grid[k]) / (g1 - g0) if g1 != g0 else grid[k]
         bracket = (float(grid[k]), float(g0), float(grid[k + 1]), float(g1))
-        arc, res, it, msg = newton_cycle(flow, float(a0), half, t_max, xtol, max_iter, bracket)
-        cycles.append(build_limit_cycle(flow, arc, res, it, msg, n_points))
+        arc, res, it, msg, hyp = newton_cycle(
+            flow, float(a0), half, t_max, xtol, max_iter, bracket
+        )
+        cycles.append(build_limit_cycle(flow, arc, res, it, msg, n_points, hyperbolic=hyp))
     return CycleScan(cycles=cycles, a=grid, displacement=disp, half=half)

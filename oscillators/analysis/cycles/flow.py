@@ -99,6 +99,9 @@ class SectionFlow:
         An orbit with ``|x - center| + |v|`` beyond this has escaped.
     lienard : (Polynomial, Polynomial or None), optional
         ``(f, g)`` of the Liénard form ``accel = -f(x) v - g(x)``.
+    stiffness : float, optional
+        The stiffness that sets the time limits (default ``system.stiffness``; the finder
+        passes the one read off ``accel`` when the system left it at 1).
 
     Examples
     --------
@@ -122,10 +125,13 @@ class SectionFlow:
     section: str
     escape: float
     lienard: tuple[Polynomial, Polynomial | None] | None = None
+    stiffness: float | None = None
     phase: PhaseCoordinates = field(init=False)
     lien: LienardCoordinates | None = field(init=False, default=None)
 
     def __post_init__(self) -> None:
+        if self.stiffness is None:
+            self.stiffness = float(self.system.stiffness)
         self.phase = PhaseCoordinates(self.system)
         if self.coordinates == "lienard" and self.lienard is not None:
             self.lien = LienardCoordinates(self.system, *self.lienard)
@@ -168,7 +174,7 @@ class SectionFlow:
         """
         if t_max is None:
             size = max(1.0, abs(a - self.center) if self.section == "v=0" else 1.0)
-            t_max = 50.0 * (2 * math.pi + 2.0 * max(1.0, float(self.system.stiffness)) * size**2)
+            t_max = 50.0 * (2 * math.pi + 2.0 * max(1.0, float(self.stiffness)) * size**2)
         cs = self.coords_for(a)
         x0, v0 = self.point(a)
         z0 = cs.to_z(x0, v0)
@@ -188,7 +194,7 @@ class SectionFlow:
         # Each stage starts on the section and leaves it against the crossing direction d;
         # for a short guard time the event is held on that side, so that rounding in the
         # section value (w - F(x) in Liénard coordinates) cannot fake a crossing at t0.
-        guard = 1e-9 * (2 * math.pi + float(self.system.stiffness))
+        guard = 1e-9 * (2 * math.pi + float(self.stiffness))
         for d in stages:
             side = -d * 1e-300
 

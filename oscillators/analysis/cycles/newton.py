@@ -18,7 +18,7 @@ def newton_cycle(
     xtol: float,
     max_iter: int,
     bracket: tuple[float, float, float, float] | None = None,
-) -> tuple[SectionArc, float, int, str]:
+) -> tuple[SectionArc, float, int, str, bool]:
     """Solve ``P(a) = a`` by Newton steps: deflated and capped, or kept inside a bracket.
 
     ``bracket = (a_lo, g_lo, a_hi, g_hi)`` with ``g = P(a) - a`` of opposite signs.
@@ -37,15 +37,19 @@ def newton_cycle(
     message : str
         How the cycle was found (map, section, integrator, coordinates, start) and how
         accurate its section point is.
+    hyperbolic : bool
+        Whether ``P'(a) - 1`` is resolved, i.e. exceeds the change of ``P'`` over the
+        uncertainty of the section point (see :func:`_multiplier_spread`); ``False`` for a
+        semi-stable (double) or degenerate cycle, whose multiplier is 1.
 
     Examples
     --------
     >>> import oscillators as osc
     >>> from oscillators.analysis.cycles.options import prepare_flow
     >>> flow, half, t_max = prepare_flow(osc.van_der_pol(1.0))
-    >>> arc, residual, iterations, message = newton_cycle(flow, 2.0, half, t_max, 1e-12, 50)
-    >>> round(2 * arc.time, 6), residual < 1e-9
-    (6.663287, True)
+    >>> arc, residual, iterations, message, hyp = newton_cycle(flow, 2.0, half, t_max, 1e-12, 50)
+    >>> round(2 * arc.time, 6), residual < 1e-9, hyp
+    (6.663287, True, True)
     >>> message.split(":")[0]
     "Newton iteration on the half-turn map of section 'v=0' (DOP853, phase coordinates) from a = 2"
     """
@@ -65,8 +69,12 @@ def newton_cycle(
         g, d = arc.value - a, arc.derivative - 1.0
         if abs(d) < 1e3 * flow.rtol:
             raise NoCycleError(
-                f"the periodic orbit through a = {a:.6g} is not isolated (multiplier within "
-                f"{abs(d):.1e} of 1): a family of closed orbits, not a limit cycle"
+                f"the multiplier of the orbit through a = {a:.6g} is within {abs(d):.1e} of 1, "
+                f"below what the integration resolves ({1e3 * flow.rtol:.0e} at rtol = "
+                f"{flow.rtol:.0e}), so it is not isolated to within the accuracy of the "
+                "computation: either the damping is too weak to resolve an isolated cycle "
+                "at this tolerance (lower rtol, or use the averaging method of "
+                "oscillators.asymptotics), or the orbits form a family of closed orbits"
             )
         step = -g / d
         if bracket is None and d > 0:
@@ -102,15 +110,39 @@ def newton_cycle(
                     f"(the orbits spiral inwards)"
                 )
         if done:
+            spread = _multiplier_spread(arc, prev, step, tol)
             arc, it = _finish(flow, arc, prev, step, it, half, t_max)
             residual = abs(arc.value - arc.a)
             message = _message(flow, arc, a0, scan, it, step, tol, residual)
-            return arc, residual, it, message
+            if abs(d) <= spread:
+                message += (
+                    f"; not hyperbolic: the multiplier is 1 to within the accuracy of the "
+                    f"computation (|P'(a) - 1| = {abs(d):.1e} <= {spread:.1e}, the change of "
+                    "P' over the uncertainty of the section point), so its stability is not "
+                    "decided (a semi-stable or degenerate cycle)"
+                )
+            return arc, residual, it, message, abs(d) > spread
         prev = arc
     raise NoCycleError(
         f"no limit cycle near a = {a0:.6g}: not converged after {max_iter} map evaluations "
         f"(last a = {a:.6g}, Newton step {step:.1e})"
     )
+
+
+def _multiplier_spread(
+    arc: SectionArc, prev: SectionArc | None, step: float, tol: float,
+) -> float:
+    """How far ``P'`` may be off at the converged point: ``8 |P''| max(|step|, tol)``.
+
+    ``P''`` is the difference quotient of the last two evaluations. At a simple root the
+    converged step is tiny against ``|P' - 1| / |P''|``; at a double root ``g = c (a - a*)^2``
+    Newton halves the error, so ``a - a* = 2 |step|`` and ``|P' - 1| = 2 |P''| |step|``,
+    well inside this spread (and likewise for roots of higher multiplicity).
+    """
+    if prev is None or prev.a == arc.a:
+        return 0.0
+    curvature = abs((arc.derivative - prev.derivative) / (arc.a - prev.a))
+    return 8.0 * curvature * max(abs(step), tol) if math.isfinite(curvature) else 0.0
 
 
 def _finish(

@@ -3,22 +3,45 @@
 Which systems are accepted, and the section, coordinates, integrator and symmetry used,
 are decided from the system itself (its flags and the structure of ``accel``, see
 :mod:`oscillators.analysis.cycles.structure`), never from the names of its parameters.
+A system that leaves ``stiffness`` at its default 1 has it read off ``accel``
+(:func:`~oscillators.analysis.cycles.structure.estimated_stiffness`), so that a stiff
+system picks the stiff integrator and coordinates by itself.
 """
 
 from __future__ import annotations
 
 from oscillators.analysis.cycles.flow import SectionFlow
-from oscillators.analysis.cycles.structure import is_odd_symmetric, is_undamped, lienard_form
+from oscillators.analysis.cycles.structure import (
+    estimated_stiffness,
+    is_odd_symmetric,
+    is_undamped,
+    lienard_form,
+)
 from oscillators.core import validate as val
 from oscillators.core.system import System
 
-__all__ = ["prepare_flow", "require_iteration", "require_section_point"]
+__all__ = [
+    "MAX_SECTION_POINT",
+    "MAX_STIFFNESS",
+    "prepare_flow",
+    "require_iteration",
+    "require_section_point",
+]
 
 _SECTIONS = ("v=0", "x=0")
 
 _COORDINATES = ("auto", "phase", "lienard")
 
 _METHODS = ("auto", "DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
+
+#: Largest stiffness (van der Pol's ``mu``) the finder integrates: beyond it the period
+#: (about ``1.6 mu``) and the fast jumps (time ``1/mu``) differ by more than ``1e12``, and
+#: the section times are no longer resolved in double precision at the tolerances used.
+MAX_STIFFNESS = 1e6
+
+#: Largest distance of a section point from the centre: beyond it ``accel`` overflows
+#: (for polynomial damping) long before the orbit is resolved.
+MAX_SECTION_POINT = 1e6
 
 
 def _require_system(system: System, center: float) -> None:
@@ -103,7 +126,17 @@ def prepare_flow(
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
     rtol = val.in_range("rtol", rtol, 1e-13, 1e-3)
     atol = rtol * 1e-2 if atol is None else val.positive("atol", atol)
-    stiff = system.is_stiff
+    stiffness = float(system.stiffness)
+    if stiffness == 1.0:  # the default: the caller did not say, so read it off accel
+        stiffness = estimated_stiffness(system, center)
+    if not stiffness <= MAX_STIFFNESS:
+        raise ValueError(
+            f"system {system.name!r} has stiffness = {stiffness:g} (e.g. van der Pol's mu), "
+            f"beyond {MAX_STIFFNESS:g}: limit_cycle resolves stiffness from 1 to "
+            f"{MAX_STIFFNESS:g} only (the fast jumps take a time 1/stiffness**2 of the period); "
+            "use oscillators.asymptotics.relaxation for larger values"
+        )
+    stiff = stiffness >= system.STIFF_THRESHOLD
     lien = None
     if coordinates == "lienard" or (coordinates == "auto" and stiff):
         lien = lienard_form(system)
@@ -122,10 +155,11 @@ def prepare_flow(
                              "accel(2 center - x, -v) = -accel(x, v)")
     else:
         raise ValueError(f"symmetric must be 'auto', True or False, got {symmetric!r}")
-    escape = 1e6 * max(1.0, scale) * max(1.0, float(system.stiffness))
+    escape = 1e6 * max(1.0, scale) * max(1.0, stiffness)
     flow = SectionFlow(
         system=system, coordinates="lienard" if lien is not None else "phase", method=method,
         rtol=rtol, atol=atol, center=center, section=section, escape=escape, lienard=lien,
+        stiffness=stiffness,
     )
     t_max = None if max_time is None else val.positive("max_time", max_time)
     return flow, half, t_max
@@ -147,6 +181,13 @@ def require_section_point(name: str, a: float, flow: SectionFlow) -> float:
     """
     a = val.finite(name, a)
     lo = flow.lower_bound
+    if a - lo > MAX_SECTION_POINT:
+        where = "center" if flow.section == "v=0" else "0"
+        raise ValueError(
+            f"{name} must be within {MAX_SECTION_POINT:g} of {where} = {lo:g} for section "
+            f"{flow.section!r} (a larger start overflows accel before its orbit is "
+            f"resolved), got {a!r}"
+        )
     if a <= lo:
         what = f"> center = {lo:g} (a right turning point x)" if flow.section == "v=0" else (
             "> 0 (the upward velocity at x = center)"

@@ -70,7 +70,7 @@ def _extremes(fun: Callable[[Array], Array], t: Array, y: Array) -> tuple[float,
 
 def build_limit_cycle(
     flow: SectionFlow, arc: SectionArc, residual: float, iterations: int, message: str,
-    n_points: int,
+    n_points: int, *, hyperbolic: bool = True,
 ) -> LimitCycle:
     """The :class:`LimitCycle` of a converged arc: period, multiplier, orbit, extremes.
 
@@ -84,6 +84,8 @@ def build_limit_cycle(
         As returned by :func:`~oscillators.analysis.cycles.newton.newton_cycle`.
     n_points : int
         Number of uniform samples added to the solver steps in ``orbit``.
+    hyperbolic : bool
+        Whether the multiplier is resolved away from 1 (else ``stable`` is ``None``).
 
     Examples
     --------
@@ -91,7 +93,7 @@ def build_limit_cycle(
     >>> from oscillators.analysis.cycles.newton import newton_cycle
     >>> from oscillators.analysis.cycles.options import prepare_flow
     >>> flow, half, t_max = prepare_flow(osc.van_der_pol(1.0))
-    >>> arc, residual, iterations, message = newton_cycle(flow, 2.0, half, t_max, 1e-12, 50)
+    >>> arc, residual, iterations, message, _ = newton_cycle(flow, 2.0, half, t_max, 1e-12, 50)
     >>> lc = build_limit_cycle(flow, arc, residual, iterations, message, n_points=50)
     >>> round(lc.period, 6), round(lc.amplitude, 6), round(lc.x_range[0], 6)
     (6.663287, 2.00862, -2.00862)
@@ -135,7 +137,7 @@ def build_limit_cycle(
         amplitude=x_range[1],
         multiplier=multiplier,
         log_multiplier=log_mult,
-        stable=log_mult < 0,
+        stable=(log_mult < 0) if hyperbolic else None,
         orbit=orbit,
         point=(float(x0), float(v0)),
         x_range=x_range,
@@ -147,4 +149,5 @@ def build_limit_cycle(
         iterations=iterations,
         residual=residual,
         message=message,
+        hyperbolic=hyperbolic,
     )

@@ -90,8 +90,9 @@ class LimitCycle:
     log_multiplier : float
         ``oint div f dt``, the logarithm of ``multiplier`` (the characteristic exponent
         times ``T``).
-    stable : bool
-        ``log_multiplier < 0``: neighbouring orbits are attracted.
+    stable : bool or None
+        ``log_multiplier < 0``: neighbouring orbits are attracted; ``None`` when the cycle
+        is not ``hyperbolic`` (its stability is not decided by the multiplier).
     orbit : Trajectory
         One period starting on the section, ``t`` in ``[0, period]``, with dense output
         ``orbit.sol(t)`` (valid for any ``t``, periodically continued).
@@ -114,6 +115,10 @@ class LimitCycle:
         the Newton iteration) and how accurate it is (last step, tolerance of the section
         point, residual). A returned cycle has always converged: a cycle that is not found
         raises :class:`NoCycleError`.
+    hyperbolic : bool
+        Whether the multiplier differs from 1 by more than the accuracy of the computation;
+        ``False`` for a semi-stable (or degenerate) cycle, whose ``stable`` is then ``None``
+        and whose ``message`` says so.
 
     Examples
     --------
@@ -129,7 +134,7 @@ class LimitCycle:
     amplitude: float
     multiplier: float
     log_multiplier: float
-    stable: bool
+    stable: bool | None
     orbit: Trajectory
     point: tuple[float, float]
     x_range: tuple[float, float]
@@ -141,6 +146,7 @@ class LimitCycle:
     iterations: int
     residual: float
     message: str
+    hyperbolic: bool = True
 
 
 @dataclass

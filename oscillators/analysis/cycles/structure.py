@@ -13,7 +13,7 @@ from numpy.polynomial import Polynomial
 
 from oscillators.core.system import System
 
-__all__ = ["is_odd_symmetric", "is_undamped", "lienard_form"]
+__all__ = ["estimated_stiffness", "is_odd_symmetric", "is_undamped", "lienard_form"]
 
 Array = np.ndarray
 
@@ -25,6 +25,37 @@ def _sample_accel(system: System, x: Array, v: Array) -> Array:
             return np.asarray(system.accel(x, v), dtype=float) + 0.0 * x
         except Exception:  # a non-vectorised accel: structure detection is skipped
             return np.full(np.shape(x), np.nan)
+
+
+def estimated_stiffness(system: System, center: float = 0.0) -> float:
+    """Ratio of the damping rate to the frequency, read off ``accel``: ``max |da/dv| / omega``.
+
+    ``da/dv`` is sampled on the square ``|x - center| <= 1, |v| <= 1`` and ``omega``
+    ``= sqrt(|da/dx|)`` at the equilibrium ``(center, 0)``, both by central differences:
+    ``mu`` for van der Pol, the package's measure of stiffness. 1.0 when it cannot be
+    read (a non-vectorised or non-finite ``accel``, or no restoring force at the centre).
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> round(estimated_stiffness(osc.lienard_system(1000 * (x**2 - 1), x)), 3)
+    1000.0
+    >>> round(estimated_stiffness(osc.van_der_pol(0.1)), 3)
+    1.0
+    """
+    g = np.linspace(-1.0, 1.0, 9)
+    xs, vs = np.meshgrid(center + g, g)
+    xs, vs = xs.ravel(), vs.ravel()
+    h = 1e-6
+    rate = (_sample_accel(system, xs, vs + h) - _sample_accel(system, xs, vs - h)) / (2 * h)
+    c = np.array([center])
+    a_x = (_sample_accel(system, c + h, 0.0 * c) - _sample_accel(system, c - h, 0.0 * c)) / (2 * h)
+    omega = float(np.sqrt(abs(a_x[0])))
+    if not (np.all(np.isfinite(rate)) and np.isfinite(omega)) or omega < 1e-6:
+        return 1.0
+    return max(1.0, float(np.max(np.abs(rate))) / omega)
 
 
 def is_undamped(system: System, center: float = 0.0) -> bool:

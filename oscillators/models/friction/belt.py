@@ -253,9 +253,14 @@ def _belt_system(
     v0 = val.positive("v0", v0)
     delta = val.nonnegative("delta", delta)
     r0 = val.positive("r0", r0)
-    omega0 = val.positive("omega0", omega0)
+    omega0 = val.rate("omega0", omega0)
     rm, rp, drm = friction_branches(r, rname)
-    if not (math.isfinite(rm(0.0)) and math.isfinite(rp(0.0))):
+    try:
+        r_at_zero = rm(0.0), rp(0.0)
+    except Exception as exc:  # any failure of the caller's law
+        raise ValueError(f"the friction law {rname} raised {type(exc).__name__} ({exc}) at "
+                         "zero relative velocity; it must return a finite number") from exc
+    if not all(math.isfinite(q) for q in r_at_zero):
         raise ValueError(f"{rname} must be finite next to zero relative velocity")
     if rm(0.0) > r0 * (1 + 1e-12) or rp(0.0) < -r0 * (1 + 1e-12):
         raise ValueError(f"{rname}(0-) and -{rname}(0+) must not exceed the static threshold "

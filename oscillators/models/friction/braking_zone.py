@@ -247,6 +247,7 @@ def braking_zone_turning_points(
     """
     x0 = val.finite("x0", x0)
     k, f, w = val.positive("k", k), val.positive("f", f), val.positive("half_width", half_width)
+    val.bounded_work("x0, k, f, half_width", _swings_estimate(x0, k, f, w), "swings")
     xs, crossings = [x0], 0
     e0 = 0.5 * k * x0 * x0
     while not _sticks(xs[-1], k, f, w):
@@ -270,6 +271,13 @@ def braking_zone_turning_points(
         turning_points=x, energies=0.5 * k * x**2, half_vibrations=len(xs) - 1,
         rest_position=float(x[-1]), zone_crossings=crossings, sticky_zone=(-c, c),
     )
+
+
+def _swings_estimate(x0: float, k: float, f: float, w: float) -> float:
+    """An upper estimate of the number of swings from ``x0`` (inf if it overflows)."""
+    with np.errstate(over="ignore"):
+        a = np.float64(abs(x0))
+        return float(0.5 * k * a * a / (2 * f * w) + a * k / (2 * f) + 1.0)
 
 
 def braking_zone_half_vibrations(
@@ -302,6 +310,9 @@ def braking_zone_half_vibrations(
     """
     x0 = val.finite("x0", x0)
     k, f, w = val.positive("k", k), val.positive("f", f), val.positive("half_width", half_width)
+    # beyond 1e15 swings the count is no longer exact in floating point
+    val.bounded_work("x0, k, f, half_width", _swings_estimate(x0, k, f, w), "swings",
+                     limit=10**15)
     c = f / k
     a = abs(x0)
 

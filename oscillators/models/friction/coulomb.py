@@ -199,6 +199,9 @@ def coulomb_turning_points(x0: float, c0: float, *, k: float = 1.0) -> CoulombSe
     x0 = val.finite("x0", x0)
     c0 = val.positive("c0", c0)
     k = val.positive("k", k)
+    # each swing shortens the amplitude by 2 c0: about (|x0| - c0) / (2 c0) swings (and
+    # for |x0| >> c0 / eps the recursion stalls, as 2 c0 - x rounds to -x)
+    val.bounded_work("x0, c0", (abs(x0) - c0) / (2 * c0), "swings")
     xs = [x0]
     while not within_edge(xs[-1], c0):  # the rule of the simulation's stick mode
         xn = xs[-1]

@@ -58,6 +58,10 @@ def within_edge(value: float, edge: float) -> bool:
     return abs(value) <= edge * (1 + EDGE_RTOL)
 
 
+#: The longest ``t_end - t_start`` of :meth:`HybridSystem.integrate` (one ODE solve per
+#: swing: about 600 swings), the bounded-work rule of :func:`oscillators.core.validate.time_span`.
+HYBRID_SPAN = 2e3
+
 #: A switch out of a mode: (label, g(x, v), direction); the mode ends where g crosses 0
 #: in that direction. (Events that a caller asks for along the trajectory are
 #: :class:`~oscillators.core.events.Event`.)
@@ -292,9 +296,11 @@ class HybridSystem(System):
         Parameters
         ----------
         y0 : (float, float)
-            Initial state (one point; ensembles go through :func:`oscillators.simulate`).
+            Initial state (one point; ensembles go through :func:`oscillators.simulate`),
+            each entry of magnitude <= 1e6 (:data:`oscillators.core.validate.MAX_MAGNITUDE`).
         t_end : float
-            Final time, > ``t_start``.
+            Final time, > ``t_start``, with ``t_end - t_start <= 2000`` (:data:`HYBRID_SPAN`,
+            the bounded-work rule).
         rtol, atol : float
             Tolerances of DOP853 inside each slip mode.
         n_points : int
@@ -327,10 +333,9 @@ class HybridSystem(System):
         if y0.ndim != 1:
             raise ValueError("y0 must be one state (x0, v0): hybrid systems are integrated one "
                              "initial condition at a time")
-        t_start = val.finite("t_start", t_start)
-        t_end = val.finite("t_end", t_end)
-        if not t_end > t_start:
-            raise ValueError(f"t_end must be > t_start = {t_start:g}, got {t_end!r}")
+        for name, value in zip(("y0[0] (x0)", "y0[1] (v0)"), y0, strict=True):
+            val.magnitude(name, value)
+        t_start, t_end = val.time_span(t_start, t_end, HYBRID_SPAN)
         rtol = val.in_range("rtol", rtol, 1e-13, 1e-3)
         atol = val.positive("atol", atol)
         max_step = math.inf if max_step == math.inf else val.positive("max_step", max_step)

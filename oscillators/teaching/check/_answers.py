@@ -101,9 +101,21 @@ NUMBER_FORMAT = (
 LIST_FORMAT = "Give a list of numbers, e.g. [x1, x2, x3] (decimals or expressions like sqrt(a))."
 
 
+def _refuse_statement(answer: Any) -> None:
+    """Equations and true/false statements are not values (``sp.Eq(1, 1)`` is ``true``)."""
+    if isinstance(answer, (sp.Equality, sp.core.relational.Relational)):
+        raise Unreadable("an equation is not a value; give the expression itself")
+    if isinstance(answer, sp.logic.boolalg.Boolean):
+        raise Unreadable("an equation or a true/false statement is not a value; give the "
+                         "expression itself")
+    if isinstance(answer, sp.Lambda):
+        raise Unreadable("a Lambda is a function, not a value; give its expression")
+
+
 def read_number(answer: Any) -> float:
     if isinstance(answer, bool):
         raise Unreadable("True/False is not a number")
+    _refuse_statement(answer)
     if isinstance(answer, str):
         expr = _parse_text(answer, {}, sequence=False)
     elif isinstance(answer, sp.Basic):
@@ -111,7 +123,10 @@ def read_number(answer: Any) -> float:
             raise Unreadable("the expression contains symbols; give a number")
         expr = answer
     elif isinstance(answer, (int, float, np.integer, np.floating, Fraction)):
-        return _require_float(float(answer))
+        try:
+            return _require_float(float(answer))
+        except OverflowError:
+            raise Unreadable("the number is too large (beyond about 1.8e308)") from None
     elif isinstance(answer, np.ndarray) and answer.ndim == 0:
         return read_number(answer.item())
     else:
@@ -156,6 +171,7 @@ def as_formula(answer: Any, names: Mapping[str, sp.Symbol]) -> sp.Expr:
         return _parse_text(answer, names, sequence=False)
     if isinstance(answer, bool):
         raise Unreadable("True/False is not a formula")
+    _refuse_statement(answer)
     if isinstance(answer, Fraction):
         return sp.Rational(answer.numerator, answer.denominator)
     if isinstance(answer, (int, np.integer)):

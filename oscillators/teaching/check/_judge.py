@@ -38,7 +38,9 @@ def guarded(judge: Callable[..., CheckResult]) -> Callable[..., CheckResult]:
             return unreadable_result(str(exc), fmt)
         except RecursionError:
             return unreadable_result("the expression is too deeply nested", fmt)
-        except Exception as exc:  # an answer must never crash the checker
+        except KeyboardInterrupt:
+            raise
+        except BaseException as exc:  # an answer (even SystemExit) must never crash the checker
             return unreadable_result(f"it raised {type(exc).__name__} when it was evaluated", fmt)
 
     return run

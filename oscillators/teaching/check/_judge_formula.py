@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import signal
+import threading
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
@@ -14,6 +16,71 @@ from oscillators.teaching.check._judge import guarded
 from oscillators.teaching.check._result import CheckResult, Unreadable, correct_result, wrong_result
 
 __all__ = []
+
+CALL_TIME_LIMIT = 2.0  # seconds allowed for all the calls of a student's callable
+
+
+class _TimeUp(BaseException):
+    """Raised by the alarm inside a student's callable that ran too long."""
+
+
+def call_limited(function: Callable[[float], Any], points: Sequence[float],
+                 seconds: float = CALL_TIME_LIMIT) -> list[Any]:
+    """Call a student's ``function`` at ``points`` within ``seconds`` in all.
+
+    On the main thread of a Unix process (a notebook kernel) the time limit is an interval
+    timer (``signal.setitimer``): its signal interrupts even an endless pure-Python loop, and
+    the loop does not keep running afterwards, which a watchdog thread could not achieve (a
+    Python thread cannot be stopped). Elsewhere (other threads, Windows) the calls run in a
+    daemon thread that is abandoned after the timeout. A process would isolate better but
+    cannot receive a lambda defined in a notebook (it cannot be pickled) and costs far more
+    than the limit. Every exception except :class:`KeyboardInterrupt`, including
+    ``SystemExit``, becomes an unreadable answer.
+
+    Raises
+    ------
+    Unreadable
+        If the calls do not finish in time or raise.
+    """
+    late = Unreadable(f"it did not finish within {seconds:g} s")
+    use_alarm = (hasattr(signal, "setitimer")
+                 and threading.current_thread() is threading.main_thread())
+    if use_alarm:
+        def _ring(signum: int, frame: Any) -> None:
+            raise _TimeUp
+
+        previous = signal.signal(signal.SIGALRM, _ring)
+        signal.setitimer(signal.ITIMER_REAL, seconds)
+        try:
+            return [function(float(p)) for p in points]
+        except _TimeUp:
+            raise late from None
+        except KeyboardInterrupt:
+            raise
+        except BaseException as exc:  # a student's SystemExit must not escape
+            raise Unreadable(f"it raised {type(exc).__name__}") from None
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, previous)
+    box: dict[str, Any] = {}
+
+    def _run() -> None:
+        try:
+            box["values"] = [function(float(p)) for p in points]
+        except BaseException as exc:  # reported below
+            box["error"] = exc
+
+    worker = threading.Thread(target=_run, daemon=True)
+    worker.start()
+    worker.join(seconds)
+    if worker.is_alive():
+        raise late
+    if "error" in box:
+        if isinstance(box["error"], KeyboardInterrupt):
+            raise box["error"]
+        raise Unreadable(f"it raised {type(box['error']).__name__}")
+    return box["values"]
+
 
 @guarded
 def judge_formula(
@@ -53,8 +120,13 @@ def judge_function(
         ref_vals = np.array([float(reference.evalf(30, subs={symbol: p})) for p in points])
     else:
         ref_vals = np.asarray(reference(points), float)
+    if isinstance(answer, sp.Lambda):
+        if len(answer.variables) != 1:
+            raise Unreadable(f"the Lambda takes {len(answer.variables)} arguments; give a "
+                             "function of one variable")
+        answer = answer.expr.xreplace({answer.variables[0]: symbol})
     if callable(answer) and not isinstance(answer, sp.Basic):
-        got = np.array([read_number(answer(float(p))) for p in points])
+        got = np.array([read_number(v) for v in call_limited(answer, points)])
         return _compare_values(got, ref_vals, 1e-8, hint, up_to_constant, "at sample points")
     expr = as_formula(answer, names)
     if isinstance(reference, sp.Expr) and not up_to_constant:

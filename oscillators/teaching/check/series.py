@@ -90,7 +90,11 @@ def _series_formula(answer: Any, reference: sp.Expr, order: int, hint: str) -> C
     expr = as_formula(answer, _SERIES_NAMES)
     if sp.count_ops(expr) > 200:
         raise Unreadable("the formula is too long to expand")
-    truncated = sp.series(expr, EPS, 0, order + 1).removeO()
+    try:
+        truncated = sp.series(expr, EPS, 0, order + 1).removeO()
+    except (sp.PoleError, NotImplementedError, ValueError):
+        raise Unreadable("the formula has no power series in eps at eps = 0 (it is singular "
+                         "there)") from None
     if same_function(truncated, reference, _SERIES_DOMAINS):
         extra = "" if same_function(expr, reference, _SERIES_DOMAINS) else (
             " (your expression also has terms beyond the order asked for; they were ignored)")
@@ -133,7 +137,16 @@ def _quadratic_orbit(eps: float, x0: float) -> tuple[float, float, float]:
 
 def _quadratic_params(eps: Any, x0: Any) -> tuple[float, float]:
     eps, x0 = finite_param("eps", eps), positive_param("x0", x0)
-    _quadratic_orbit(eps, x0)  # raises ValueError when the orbit is not closed
+    try:
+        _quadratic_orbit(eps, x0)  # raises ValueError when the orbit is not closed
+    except ValueError:
+        # U = x**2/2 + eps*x**3/3: the saddle is at x = -1/eps; the release point x0 > 0
+        # must lie below 1/(2 eps) (eps > 0, the level of the saddle) or 1/|eps| (eps < 0)
+        edge = 1 / (2 * eps) if eps > 0 else -1 / eps if eps < 0 else math.inf
+        raise ValueError(
+            f"eps = {eps:g} with x0 = {x0:g}: the orbit released from rest at the release "
+            f"point x0 is not closed; for this eps x0 must satisfy 0 < x0 < {edge:.6g} (inside "
+            "the well of U(x) = x**2/2 + eps*x**3/3)") from None
     return eps, x0
 
 
