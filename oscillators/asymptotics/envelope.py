@@ -101,7 +101,7 @@ def envelope_comparison(
     (2.0384, True)
     """
     eps = val.positive("eps", eps)
-    a0 = val.positive("a0", a0)
+    a0 = val.magnitude("a0", val.positive("a0", a0))
     if t_end is None:
         t_end = min(max(6.0 / eps, 30.0), 600.0)
     t_end = val.positive("t_end", t_end)

@@ -150,6 +150,11 @@ def elliptic_k_series(m: sympy.Expr, order: int) -> sympy.Expr:
     pi*(9*m**2/64 + m/4 + 1)/2
     """
     order = val.integer("order", order, low=0)
+    if isinstance(m, (bool, int, float, sympy.Number)):
+        # a number: the series converges (and means K(m)) only for |m| < 1
+        if not abs(val.finite("m", m)) < 1:
+            raise ValueError(f"m must satisfy |m| < 1, where the series of K(m) converges, "
+                             f"got m = {m!r}")
     terms = sum((sympy.factorial2(2 * n - 1) / sympy.factorial2(2 * n)) ** 2 * m**n
                 for n in range(order + 1))
     return sympy.pi / 2 * terms

@@ -7,9 +7,11 @@ import warnings
 
 import numpy as np
 import pytest
+import sympy
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
+import oscillators as osc
 from oscillators.asymptotics.cycle_family import SMALL_MU_LIMIT, vdp_period_series
 from oscillators.asymptotics.relaxation import AsymptoticRangeWarning
 
@@ -61,3 +63,29 @@ def test_lindstedt_orders_of_the_book_are_within_the_budget():
 
     for g, order in [(X**3, 16), (X**2, 16), (X**2 + X**3, 4), (X**3, 12), (2 * X - X**5 / 3, 5)]:
         assert work_estimate(rational_coefficients(g), order) <= MAX_WORK
+
+
+# -- more of the probe's reproducers ----------------------------------------------------------
+@pytest.mark.parametrize("m", [1e300, 1.0, -1.0, True, math.nan])
+def test_elliptic_k_series_refuses_numbers_outside_its_convergence(m):
+    with pytest.raises(ValueError, match="m"):
+        osc.asymptotics.elliptic_k_series(m, 3)
+
+
+def test_elliptic_k_series_keeps_numbers_inside_and_symbols():
+    assert osc.asymptotics.elliptic_k_series(sympy.Rational(1, 6), 2) == 803 * sympy.pi / 1536
+    m = sympy.Symbol("m")
+    assert osc.asymptotics.elliptic_k_series(m, 1) == sympy.pi / 2 * (1 + m / 4)
+
+
+def test_envelope_comparison_refuses_a_release_beyond_the_bounded_magnitude():
+    with pytest.raises(ValueError, match="a0 must lie in"):
+        osc.asymptotics.envelope_comparison("(1 - x**2)*v", 0.1, 1e300, 10.0)
+
+
+@pytest.mark.parametrize("mu", [1.0, 2 / 3])
+def test_exercise_5_10_period_refuses_mu_beyond_the_first_order_frequency(mu):
+    f = "(1 - x**2)*v + x**3"
+    with pytest.raises(ValueError, match=r"mu = .* is too large"):
+        osc.check.exercise_5_10_period(6.0, f=f, mu=mu)
+    assert osc.check.exercise_5_10_period(None, f=f, mu=0.01).status == "no answer"

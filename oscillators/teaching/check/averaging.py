@@ -193,7 +193,13 @@ def exercise_5_10_period(answer: Any, f: str = "(1 - abs(x))*v", mu: float = 0.1
     mu, rtol = positive_param("mu", mu), rtol_param(rtol)
     f = text_param("f", f)
     amp = _stable_amplitudes(f, 1)[0]
-    ref = 2 * math.pi / float(_averaged(f).frequency_at(amp, mu))
+    frequency = float(_averaged(f).frequency_at(amp, mu))
+    if not 0.5 <= frequency <= 1.5:  # the first-order correction must stay a correction
+        raise ValueError(
+            f"mu = {mu:g} is too large for the first-order frequency of f = {f}: "
+            f"1 + mu*omega1(a*) = {frequency:.4g} at a* = {amp:.4g}; the expansion needs "
+            "|mu*omega1(a*)| <= 1/2")
+    ref = 2 * math.pi / frequency
     hint = ("The frequency correction is the average of f(a cos τ, −a sin τ) cos τ; compute "
             "it and convert the frequency into a period.")
     return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
