@@ -47,7 +47,7 @@ import re
 import shutil
 import subprocess
 import sys
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -179,7 +179,8 @@ def _student_config(path: Path) -> None:
     config = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
     config["title"] = f"{config.get('title', 'Book')} (student edition)"
     patterns = list(config.get("exclude_patterns", []))
-    config["exclude_patterns"] = [*patterns, "notebooks", "notebooks/**", MARKER_FILE]
+    config["exclude_patterns"] = [*patterns, "notebooks", "notebooks/**", "students",
+                                  "students/**", MARKER_FILE]
     launch = dict(config.get("launch_buttons", {}) or {})
     launch.update(colab_url="", binderhub_url="", jupyterhub_url="", thebe=False)
     config["launch_buttons"] = launch
@@ -235,6 +236,7 @@ def build_student_edition(
     settings: Sequence[str] = (),
     jupyter_book: str | None = None,
     flags: Sequence[str] = ("-W", "-n", "--keep-going"),
+    handouts: Callable[..., None] | None = None,
 ) -> int:
     """Write the student edition of the book at ``root`` into ``out`` (``root/_student``).
 
@@ -254,6 +256,10 @@ def build_student_edition(
         The ``jupyter-book`` executable (default: the one next to this Python).
     flags : sequence of str
         Build flags (``make student`` passes the Makefile's ``JB_FLAGS``).
+    handouts : callable, optional
+        Called as ``handouts(out, sources, dangling, registry, changed)`` once the class
+        notebooks are written (``sources``: path -> notebook before removing solutions):
+        :mod:`bookkit.grading.handout` writes each student's own notebooks this way.
 
     Returns
     -------
@@ -298,8 +304,8 @@ def build_student_edition(
     documents: dict[Path, Any] = {}
     dangling: set[str] = set()
     removed = inserted = 0
-    for path in notebooks:
-        nb = load(path)
+    sources = {path: load(path) for path in notebooks}
+    for path, nb in sources.items():
         try:
             new, report = student_notebook(nb, path.name, registry, changed)
         except SolutionMarkerError as exc:
@@ -327,6 +333,8 @@ def build_student_edition(
             text = _insert_after_title(text, _COVERAGE_NOTE)
         path.write_text(text, encoding="utf-8")
     _student_config(out / "_config.yml")
+    if handouts is not None:
+        handouts(out, sources, dangling, registry, changed)
     print(f"student edition: {len(notebooks)} notebooks, {removed} solution cells removed, "
           f"{inserted} questions inserted -> {out}")
     if not build:
@@ -361,10 +369,9 @@ def setup(app: Any) -> dict[str, Any]:
     return {"version": "0.1", "parallel_read_safe": True, "parallel_write_safe": True}
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Command line: ``python -m bookkit.student [--no-build] [--set EX:PARAM=VALUE]``."""
-    parser = argparse.ArgumentParser(prog="python -m bookkit.student",
-                                     description=__doc__.split("\n\n")[0])
+def argument_parser(prog: str = "python -m bookkit.student") -> argparse.ArgumentParser:
+    """The options of :func:`main` (:mod:`bookkit.grading.handout` adds its own)."""
+    parser = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
     parser.add_argument("--root", default=".", help="the repository (default: .)")
     parser.add_argument("--out", default=None, help="output folder (default: ROOT/_student)")
     parser.add_argument("--no-build", action="store_true", help="write the sources only")
@@ -374,7 +381,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--jupyter-book", default=None, help="jupyter-book executable")
     parser.add_argument("--jb-flags", default="-W -n --keep-going",
                         help="jupyter-book build flags (default: %(default)s)")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Command line: ``python -m bookkit.student [--no-build] [--set EX:PARAM=VALUE]``."""
+    args = argument_parser().parse_args(argv)
     try:
         return build_student_edition(args.root, args.out, build=not args.no_build,
                                      settings=args.settings, jupyter_book=args.jupyter_book,

@@ -48,6 +48,7 @@ from oscillators.teaching.check._answers import read_formula
 from oscillators.teaching.check._judge import Trap as Trap
 from oscillators.teaching.check._judge_kind import KIND_VOCABULARY as KIND_VOCABULARY
 from oscillators.teaching.check._result import CheckResult
+from oscillators.teaching.check._variants import VARIANTS, Range
 from oscillators.teaching.check.averaging import (
     exercise_5_8_a_eta,
     exercise_5_8_cycle_amplitudes,
@@ -110,8 +111,10 @@ from oscillators.teaching.check.turbulent import (
 __all__ = [
     "CHECKERS",
     "QUESTIONS",
+    "VARIANTS",
     "CheckResult",
     "Question",
+    "Range",
     "exercise_5_1_bifurcation_omega",
     "exercise_5_1_equilibrium_angle",
     "exercise_5_1_equilibrium_type",

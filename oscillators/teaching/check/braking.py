@@ -10,6 +10,12 @@ from oscillators.teaching.check._answers import LIST_FORMAT, NUMBER_FORMAT
 from oscillators.teaching.check._judge import judge_integer, judge_number, judge_sequence
 from oscillators.teaching.check._params import finite_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
+from oscillators.teaching.check._variants import Range, variants
+
+#: a stiffer or softer spring, another brake and release point: still several half
+#: vibrations before the mass stays (the zone's half width stays the textbook's 1 cm)
+_ZONE = {"k": Range(1.5, 3.0, 0.5), "f": Range(0.5, 1.5, 0.25)}
+_RELEASE = {**_ZONE, "x0": Range(-4.0, -2.5, 0.25)}
 
 __all__ = []
 
@@ -49,6 +55,8 @@ _BRAKE_HINT = ("Keep the books of the energy: outside the zone it is conserved, 
                "point of rest is where the energy equals the spring energy.")
 
 
+@variants(_RELEASE, reference=lambda k, f, half_width, x0: list(
+    _braking_sequence(k, f, half_width, x0)))
 def exercise_5_5_turning_points(answer: Any, k: float = 2.0, f: float = 1.0,
                                 half_width: float = 1.0, x0: float = -3.0, *,
                                 rtol: float = 1e-3) -> CheckResult:
@@ -75,6 +83,8 @@ def exercise_5_5_turning_points(answer: Any, k: float = 2.0, f: float = 1.0,
     return judge_sequence(answer, ref, rtol=rtol, hint=_BRAKE_HINT, tail_hint=tail, fmt=LIST_FORMAT)
 
 
+@variants(_RELEASE, reference=lambda k, f, half_width, x0: [
+    0.5 * k * x * x for x in _braking_sequence(k, f, half_width, x0)])
 def exercise_5_5_energies(answer: Any, k: float = 2.0, f: float = 1.0,
                           half_width: float = 1.0, x0: float = -3.0, *,
                           rtol: float = 1e-3) -> CheckResult:
@@ -92,6 +102,8 @@ def exercise_5_5_energies(answer: Any, k: float = 2.0, f: float = 1.0,
     return judge_sequence(answer, ref, rtol=rtol, hint=_BRAKE_HINT, tail_hint=tail, fmt=LIST_FORMAT)
 
 
+@variants(_RELEASE, reference=lambda k, f, half_width, x0: len(
+    _braking_sequence(k, f, half_width, x0)) - 1)
 def exercise_5_5_half_vibrations(answer: Any, k: float = 2.0, f: float = 1.0,
                                  half_width: float = 1.0, x0: float = -3.0) -> CheckResult:
     """The number of half vibrations (swings between successive rests); exact integer.
@@ -108,6 +120,7 @@ def exercise_5_5_half_vibrations(answer: Any, k: float = 2.0, f: float = 1.0,
     return judge_integer(answer, ref, hint=hint, fmt="Give a whole number.")
 
 
+@variants(_ZONE, reference=lambda k, f, half_width: _sticky_edge(k, f, half_width))
 def exercise_5_5_sticky_half_width(answer: Any, k: float = 2.0, f: float = 1.0,
                                    half_width: float = 1.0, *,
                                    rtol: float = 1e-3) -> CheckResult:

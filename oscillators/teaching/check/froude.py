@@ -10,6 +10,11 @@ from oscillators.teaching.check._judge import judge_number
 from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, judge_kind
 from oscillators.teaching.check._params import finite_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
+from oscillators.teaching.check._variants import Range, variants
+
+#: self-excitation needs the slope 1 - v0 of the friction law at -v0 above 2 delta: it
+#: holds throughout (1 - 0.7 > 2 * 0.03), and r0 = 1 stays below omega0**2 + 2 delta v0
+_BELT = {"v0": Range(0.3, 0.7, 0.05), "delta": Range(0.005, 0.03, 0.005)}
 
 __all__ = []
 
@@ -27,6 +32,8 @@ def _froude_params(v0: Any, delta: Any, omega0: Any) -> tuple[float, float, floa
     return v0, delta, omega0
 
 
+@variants(_BELT, reference=lambda v0, delta, omega0, r0: float(
+    _froude(v0, delta, omega0, r0).fixed_point().x))
 def exercise_5_7_fixed_point_angle(answer: Any, v0: float = 0.5, delta: float = 0.01,
                                    omega0: float = 2.0, r0: float = 1.0, *,
                                    rtol: float = 1e-4) -> CheckResult:
@@ -47,6 +54,8 @@ def exercise_5_7_fixed_point_angle(answer: Any, v0: float = 0.5, delta: float = 
     return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
+@variants(_BELT, reference=lambda v0, delta, omega0, r0: _froude(
+    v0, delta, omega0, r0).fixed_point().kind)
 def exercise_5_7_fixed_point_type(answer: Any, v0: float = 0.5, delta: float = 0.01,
                                   omega0: float = 2.0, r0: float = 1.0) -> CheckResult:
     """The type of the equilibrium of Froude's pendulum (self-excitation if unstable).
@@ -86,6 +95,7 @@ def _detachment_threshold(v0: float, delta: float, omega0: float) -> float:
     return 0.5 * (lo + hi)
 
 
+@variants(_BELT, reference=lambda v0, delta, omega0: _detachment_threshold(v0, delta, omega0))
 def exercise_5_7_detachment_threshold(answer: Any, v0: float = 0.5, delta: float = 0.01,
                                       omega0: float = 2.0, *,
                                       rtol: float = 1e-4) -> CheckResult:

@@ -12,6 +12,10 @@ from oscillators.teaching.check._judge_formula import judge_function
 from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, judge_kind
 from oscillators.teaching.check._params import finite_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
+from oscillators.teaching.check._variants import Range, variants
+
+#: omega > 1 keeps the off-axis equilibria (the regime of the exercise)
+_OMEGA = {"omega": Range(1.5, 3.0, 0.1)}
 
 __all__ = []
 
@@ -33,6 +37,7 @@ def _hoop_angle(omega: float) -> float:
     return inside[0]
 
 
+@variants(_OMEGA, reference=lambda omega: _hoop_angle(omega))
 def exercise_5_1_equilibrium_angle(answer: Any, omega: float = 2.0, *,
                                    rtol: float = 1e-4) -> CheckResult:
     """The off-axis equilibrium angle ``theta_0 > 0`` (radians) of the hoop, ``omega > 1``.
@@ -93,6 +98,7 @@ def _hoop_bifurcation() -> float:
                         xtol=1e-14))
 
 
+@variants(_OMEGA, reference=lambda omega, theta: _hoop_kind(omega, theta))
 def exercise_5_1_equilibrium_type(answer: Any, omega: float = 2.0,
                                   theta: float | str = 0.0) -> CheckResult:
     """The type of the equilibrium ``theta`` of the hoop ("saddle", "centre", ...).
@@ -129,6 +135,7 @@ def exercise_5_1_equilibrium_type(answer: Any, omega: float = 2.0,
     return judge_kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
 
 
+@variants(_OMEGA, reference=lambda omega: f"-cos(theta) + {omega!r}**2/4*cos(2*theta)")
 def exercise_5_1_potential(answer: Any, omega: float = 2.0) -> CheckResult:
     """The modified potential ``Ũ(theta)`` of the hoop, up to an additive constant.
 
@@ -155,3 +162,11 @@ def exercise_5_1_potential(answer: Any, omega: float = 2.0) -> CheckResult:
     return judge_function(answer, system.potential, symbol=THETA, names=names,
                           domain=(-3.0, 3.0), hint=hint, up_to_constant=True,
                           fmt="Give a formula in theta, e.g. \"cos(theta) - sin(theta)**2\".")
+
+
+def _hoop_kind(omega: float, theta: float | str) -> str:
+    from oscillators.analysis.fixed_points import linearise
+    from oscillators.models.conservative import rotating_hoop
+
+    th = _hoop_angle(omega) if theta == "off-axis" else float(theta)
+    return linearise(rotating_hoop(omega), th).kind

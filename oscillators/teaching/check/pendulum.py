@@ -16,6 +16,13 @@ from oscillators.teaching.check._judge import guarded, judge_number, judge_unord
 from oscillators.teaching.check._judge_kind import KIND_VOCABULARY, judge_kind
 from oscillators.teaching.check._params import positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult, Unreadable, correct_result, wrong_result
+from oscillators.teaching.check._variants import Range, variants
+
+
+def _damping_regime(params: Any) -> dict[str, Range]:
+    """Keep the question's regime: underdamped (delta < 1) or overdamped (delta > 1)."""
+    under = params.get("delta", 0.5) < 1
+    return {"delta": Range(0.2, 0.9, 0.05) if under else Range(1.2, 3.0, 0.1)}
 
 __all__ = []
 
@@ -26,6 +33,8 @@ def _pendulum_point(delta: float, n: int) -> Any:
     return linearise(damped_pendulum(delta), n * math.pi)
 
 
+@variants(_damping_regime,
+          reference=lambda delta, n: _pendulum_point(delta, int(n)).kind)
 def exercise_5_4_fixed_point_type(answer: Any, delta: float = 0.5, n: int = 0) -> CheckResult:
     """The type of the fixed point ``(n pi, 0)`` of ``phi'' + 2 delta phi' + sin phi = 0``.
 
@@ -48,6 +57,8 @@ def exercise_5_4_fixed_point_type(answer: Any, delta: float = 0.5, n: int = 0) -
     return judge_kind(answer, ref, hint=hint, fmt=KIND_VOCABULARY)
 
 
+@variants(_damping_regime, reference=lambda delta: sorted(
+    float(v.real) for v in _pendulum_point(delta, 1).eigenvalues))
 def exercise_5_4_saddle_eigenvalues(answer: Any, delta: float = 0.5, *,
                                     rtol: float = 1e-4) -> CheckResult:
     """The two eigenvalues at the saddle ``(pi, 0)``, in any order.

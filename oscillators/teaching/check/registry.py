@@ -19,6 +19,7 @@ from oscillators.teaching.check import (
     turbulent,
 )
 from oscillators.teaching.check._result import CheckResult
+from oscillators.teaching.check._variants import VARIANTS, Range
 from oscillators.teaching.check.relaxation import PHI_DEFAULT
 
 __all__ = ["CHECKERS", "QUESTIONS", "Question"]
@@ -67,6 +68,8 @@ class Question:
     The period for $\\varepsilon = 0.2$, $x(0)
     >>> q.check(None).status
     'no answer'
+    >>> sorted(q.ranges()), q.check(q.with_params(eps=0.12).reference(), eps=0.12).correct
+    (['eps', 'x0'], True)
     """
 
     exercise: str
@@ -96,6 +99,20 @@ class Question:
         """
         args = "".join(f", {k}={v!r}" for k, v in self.params.items())
         return f"osc.check.{self.checker}({variable}{args})"
+
+    def ranges(self) -> dict[str, Range]:
+        """The ranges its checker declares valid for variants of this question (``{}`` if
+        none): see :func:`oscillators.teaching.check._variants.variants`."""
+        declared = VARIANTS.get(self.checker)
+        return dict(declared.ranges(self.params)) if declared else {}
+
+    def reference(self) -> Any:
+        """The right answer for the current parameters, from the checker's declaration
+        (``LookupError`` for a checker that declares none)."""
+        declared = VARIANTS.get(self.checker)
+        if declared is None:
+            raise LookupError(f"{self.checker} declares no variants and no reference")
+        return declared.reference(**self.params)
 
     def with_params(self, **params: Any) -> Question:
         """A copy with some parameters changed (``ValueError`` for unknown names)."""

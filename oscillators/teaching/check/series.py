@@ -18,6 +18,7 @@ from oscillators.teaching.check._answers import (
     canonical,
 )
 from oscillators.teaching.check._evaluation import same_function
+from oscillators.teaching.check._variants import Range, variants
 from oscillators.teaching.check._judge import guarded, judge_number
 from oscillators.teaching.check._judge_formula import judge_formula
 from oscillators.teaching.check._params import finite_param, positive_param, rtol_param, text_param
@@ -150,6 +151,12 @@ def _quadratic_params(eps: Any, x0: Any) -> tuple[float, float]:
     return eps, x0
 
 
+#: eps*x0 from 0.1 (the textbook's) to about 0.19: closed orbits, and the quadrature and the
+#: series period differ by 5e-4 or more, five times the tolerance of the period checkers
+_ORBIT = {"eps": Range(0.1, 0.16, 0.01), "x0": Range(1.0, 1.2, 0.05)}
+
+
+@variants(_ORBIT, reference=lambda eps, x0: _quadratic_orbit(eps, x0)[0])
 def exercise_5_3_energy(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
                         rtol: float = 1e-3) -> CheckResult:
     """The energy ``E0`` of ``x'' + x + eps x^2 = 0`` released from rest at ``x0`` (> 0).
@@ -168,6 +175,7 @@ def exercise_5_3_energy(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
     return judge_number(answer, ref, rtol=rtol, hint=hint, fmt=NUMBER_FORMAT)
 
 
+@variants(_ORBIT, reference=lambda eps, x0: _quadratic_orbit(eps, x0)[1])
 def exercise_5_3_turning_point(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
                                rtol: float = 1e-4) -> CheckResult:
     """The other turning point ``x_m`` of the orbit released at ``x0`` (relative ``rtol``).
@@ -194,6 +202,7 @@ def _series_period_value(eps: float, x0: float) -> float:
     return float(_lindstedt("x**2", 2).period_at(eps, x0))
 
 
+@variants(_ORBIT, reference=lambda eps, x0: _quadratic_orbit(eps, x0)[2])
 def exercise_5_3_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
                         rtol: float = 1e-4) -> CheckResult:
     """The period by the quadrature of textbook Eq. (5.3) (relative ``rtol``, 1e-4).
@@ -273,6 +282,7 @@ def exercise_5_3_omega2(answer: Any, g: str = "x**2") -> CheckResult:
                          traps=[(ref / EPS**2, _EPS_POWER)], fmt=_SERIES_FORMAT)
 
 
+@variants(_ORBIT, reference=lambda eps, x0: _series_period_value(eps, x0))
 def exercise_5_3_series_period(answer: Any, eps: float = 0.1, x0: float = 1.0, *,
                                rtol: float = 1e-4) -> CheckResult:
     """The period from the second-order series, ``2 pi / omega`` expanded (relative 1e-4).

@@ -10,6 +10,10 @@ from oscillators.teaching.check._answers import LIST_FORMAT, NUMBER_FORMAT
 from oscillators.teaching.check._judge import judge_number, judge_sequence
 from oscillators.teaching.check._params import finite_param, int_param, positive_param, rtol_param
 from oscillators.teaching.check._result import CheckResult
+from oscillators.teaching.check._variants import Range, variants
+
+#: released from rest below the top, damping of the order of the textbook's c = 1/2
+_RELEASE = {"c": Range(0.3, 0.7, 0.05), "phi0": Range(-3.0, -2.0, 0.1)}
 
 __all__ = []
 
@@ -34,6 +38,7 @@ _TURB_HINT = ("For a swing in the positive direction v² = e^(−αφ)[U₊(φ�
               "swing back); solve it numerically, e.g. with brentq.")
 
 
+@variants(_RELEASE, reference=lambda c, phi0: _turbulent_angles(c, phi0, 1)[1])
 def exercise_5_6_first_turning_angle(answer: Any, c: float = 0.5, phi0: float = -3.0, *,
                                      rtol: float = 1e-3) -> CheckResult:
     """The first turning angle after release from rest at ``phi0`` (radians, relative 1e-3).
@@ -55,6 +60,7 @@ def exercise_5_6_first_turning_angle(answer: Any, c: float = 0.5, phi0: float = 
     return judge_number(answer, ref, rtol=rtol, hint=_TURB_HINT, traps=traps, fmt=NUMBER_FORMAT)
 
 
+@variants(_RELEASE, reference=lambda c, phi0, n: list(_turbulent_angles(c, phi0, n)))
 def exercise_5_6_turning_angles(answer: Any, c: float = 0.5, phi0: float = -3.0, n: int = 4,
                                 *, rtol: float = 1e-3) -> CheckResult:
     """The first ``n`` turning angles after the release (``phi0`` may lead the list).

@@ -1,0 +1,137 @@
+"""Each student's own notebooks: ``make student ROSTER=roster.csv`` (this module's CLI).
+
+The class edition is built as by :mod:`bookkit.student` (same builder, same options); then,
+for every student of the roster, each exercise notebook is made again by
+:func:`bookkit.student.student_notebook` with that student's registry
+(:func:`bookkit.grading.variants.student_registry`), so that the question cells show the
+student's own numbers, and stamped with a signature of them
+(:mod:`bookkit.grading.signature`). Output, next to the class edition in ``_student/``:
+
+- ``students/<id>/exercises/exercise-5-NN.ipynb``: hand these to student ``<id>``;
+- ``variants.csv``: student, name, exercise, question, parameter, value, for the instructor.
+
+The secret is never written: a notebook holds only its signature.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import sys
+import tempfile
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import nbformat
+
+from bookkit.answers import exercise_number
+from bookkit.grading.roster import Student, read_roster
+from bookkit.grading.secret import load_secret
+from bookkit.grading.signature import METADATA_KEY, Stamp, sign
+from bookkit.grading.variants import student_registry
+from bookkit.notebooks import cell_source, dump
+from bookkit.solutions import replace_dangling_references
+from bookkit.student import argument_parser, build_student_edition, student_notebook
+
+__all__ = ["write_handouts"]
+
+VARIANT_COLUMNS = ("student", "name", "exercise", "question", "parameter", "value")
+
+
+def write_atomically(path: Path, rows: Sequence[Mapping[str, Any]],
+                     columns: Sequence[str]) -> None:
+    """Write a CSV to a temporary file next to ``path``, then rename it over ``path``."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", newline="", encoding="utf-8") as handle:
+            writer = csv.DictWriter(handle, fieldnames=list(columns), lineterminator="\n")
+            writer.writeheader()
+            writer.writerows(rows)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_handouts(out: Path, sources: Mapping[Path, Any], dangling: set[str],
+                   registry: Mapping[str, Sequence[Any]],
+                   changed: Mapping[str, Mapping[str, Mapping[str, Any]]], *,
+                   roster: Sequence[Student], secret: bytes) -> Path:
+    """Write every student's exercise notebooks and the table of variants; its path.
+
+    ``out``, ``sources``, ``dangling``, ``registry`` and ``changed`` are what
+    :func:`bookkit.student.build_student_edition` passes to its ``handouts`` hook.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from bookkit.notebooks import markdown_cell
+    >>> out = pathlib.Path(tempfile.mkdtemp())
+    >>> nb = {"cells": [markdown_cell("````{exercise}\\n:label: ex-5-3\\n\\nGo.\\n````", "a")],
+    ...       "metadata": {}, "nbformat": 4, "nbformat_minor": 5}
+    >>> table = write_handouts(out, {out / "book" / "exercises" / "exercise-5-03.ipynb": nb},
+    ...     set(), {}, {}, roster=[Student("s01")], secret=b"k" * 16)  # doctest: +ELLIPSIS
+    variants: 1 students -> ...
+    >>> sorted(p.name for p in (out / "students" / "s01" / "exercises").iterdir())
+    ['exercise-5-03.ipynb']
+    >>> table.read_text().splitlines()[0]
+    'student,name,exercise,question,parameter,value'
+    """
+    rows: list[dict[str, Any]] = []
+    base = out / "book"
+    for student in roster:
+        reg, chg = student_registry(secret, student.id, registry or None, changed)
+        for path, nb in sources.items():
+            exercise = exercise_number("", path.name)
+            if exercise is None or exercise not in reg:
+                continue
+            new, _ = student_notebook(nb, path.name, reg, chg)
+            for cell in new["cells"]:
+                if cell.get("cell_type") == "markdown":
+                    cell["source"] = replace_dangling_references(cell_source(cell), dangling)
+            params = {q.key: dict(q.params) for q in reg[exercise]}
+            stamp = sign(secret, Stamp(student.id, exercise, params))
+            new["metadata"][METADATA_KEY] = stamp.as_metadata()
+            nbformat.validate(nbformat.from_dict(new))
+            target = out / "students" / student.id / path.relative_to(base)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            dump(new, target)
+        for exercise, questions in reg.items():
+            for q in questions:
+                varied = set(q.ranges()) | set(chg.get(exercise, {}).get(q.key, {}))
+                rows += [{"student": student.id, "name": student.name, "exercise": exercise,
+                          "question": q.key, "parameter": name, "value": q.params[name]}
+                         for name in sorted(varied)]
+    table = out / "variants.csv"
+    write_atomically(table, rows, VARIANT_COLUMNS)
+    print(f"variants: {len(roster)} students -> {out / 'students'}; table {table}")
+    return table
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m bookkit.grading.handout --roster R [--secret-file F] [student options]``."""
+    parser = argument_parser("python -m bookkit.grading.handout")
+    parser.add_argument("--roster", required=True, help="CSV: id[,name] per student")
+    parser.add_argument("--secret-file", default=None,
+                        help="file with the course secret (default: $BOOKKIT_COURSE_SECRET)")
+    args = parser.parse_args(argv)
+    try:
+        roster, secret = read_roster(args.roster), load_secret(args.secret_file)
+
+        def handouts(out: Path, sources: Mapping[Path, Any], dangling: set[str],
+                     registry: Mapping[str, Sequence[Any]], changed: Any) -> None:
+            write_handouts(out, sources, dangling, registry, changed, roster=roster,
+                           secret=secret)
+
+        return build_student_edition(args.root, args.out, build=not args.no_build,
+                                     settings=args.settings, jupyter_book=args.jupyter_book,
+                                     flags=args.jb_flags.split(), handouts=handouts)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,197 @@
+"""Run one submitted notebook in a fresh, limited kernel and read its answers (nbclient).
+
+Each run gets a temporary directory of its own (the kernel's working directory and
+``HOME``), a kernel started by :mod:`bookkit.grading.limited_kernel` (memory, CPU and file
+size limits set in the kernel process), and a scrubbed environment: only ``PATH``,
+``LANG`` and a few settings that keep the kernel cheap, so that no variable of the
+grader's (the course secret above all) reaches student code. nbclient runs the cells one
+at a time, which gives a time limit per cell (its ``timeout``) and per notebook (what is
+left of the notebook's budget when a cell starts); the first failing cell ends the run, as
+"Run All" does in Jupyter. The answers are read (:mod:`bookkit.grading.extract`) after
+every cell that names an answer variable and at the end, so a later crash or endless
+loop does not lose the answers given before it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import tempfile
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import nbformat
+from jupyter_client.kernelspec import KernelSpecManager
+from jupyter_client.manager import KernelManager
+from nbclient import NotebookClient
+from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
+
+from bookkit.grading.extract import parse_answers, read_code
+
+__all__ = ["Execution", "Limits", "run_submission"]
+
+KERNEL_NAME = "bookkit-graded"
+WRAPPER = Path(__file__).with_name("limited_kernel.py")
+
+
+@dataclass(frozen=True)
+class Limits:
+    """The limits of one run.
+
+    Examples
+    --------
+    >>> Limits(cell_seconds=5).notebook_seconds
+    120.0
+    """
+
+    cell_seconds: float = 30.0
+    notebook_seconds: float = 120.0
+    memory_mb: int = 2048
+    startup_seconds: float = 60.0
+
+    def __post_init__(self) -> None:
+        for name in ("cell_seconds", "notebook_seconds", "startup_seconds"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be a positive number of seconds, got {value!r}")
+        if not isinstance(self.memory_mb, int) or self.memory_mb < 0:
+            raise ValueError(f"memory_mb must be an integer >= 0 (0: no limit), got "
+                             f"{self.memory_mb!r}")
+
+
+@dataclass
+class Execution:
+    """What one run gave: the answers read, how it ended, and where the time went.
+
+    ``status`` is ``"completed"``, ``"crashed"`` (a cell raised), ``"timeout"`` (a cell or
+    the notebook ran out of time) or ``"died"`` (the kernel ended, e.g. at a limit).
+
+    Examples
+    --------
+    >>> Execution().status
+    'completed'
+    """
+
+    answers: dict[str, Any] = field(default_factory=dict)
+    status: str = "completed"
+    message: str = ""
+    kernel_seconds: float = 0.0
+    run_seconds: float = 0.0
+
+
+def scrubbed_env(workdir: str) -> dict[str, str]:
+    """The kernel's whole environment: nothing of the grader's but ``PATH`` and the locale."""
+    import matplotlib
+
+    return {
+        "PATH": os.pathsep.join([str(Path(sys.executable).parent), "/usr/bin", "/bin"]),
+        "HOME": workdir, "TMPDIR": workdir, "LANG": "C.UTF-8",
+        "IPYTHONDIR": os.path.join(workdir, ".ipython"),
+        "MPLBACKEND": "Agg", "MPLCONFIGDIR": matplotlib.get_configdir(),
+        "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+        "PYTHONDONTWRITEBYTECODE": "1", "PYDEVD_DISABLE_FILE_VALIDATION": "1",
+    }
+
+
+def _kernel_manager(specs: str, limits: Limits) -> KernelManager:
+    folder = Path(specs) / KERNEL_NAME
+    folder.mkdir(parents=True)
+    cpu = math.ceil(limits.notebook_seconds + limits.startup_seconds) + 10
+    argv = [sys.executable, str(WRAPPER), str(limits.memory_mb), str(cpu),
+            "-f", "{connection_file}"]
+    (folder / "kernel.json").write_text(json.dumps(
+        {"argv": argv, "display_name": "graded (limited)", "language": "python"}))
+    return KernelManager(kernel_name=KERNEL_NAME,
+                         kernel_spec_manager=KernelSpecManager(kernel_dirs=[specs]))
+
+
+def _read(client: NotebookClient, names: Sequence[str], index: int) -> dict[str, Any] | None:
+    cell = nbformat.v4.new_code_cell(read_code(names))
+    client.timeout = 10
+    try:
+        client.execute_cell(cell, index, store_history=False)
+    except Exception:  # a kernel the student broke: keep what was read before
+        return None
+    for out in cell.get("outputs", []):
+        if out.get("output_type") == "execute_result":
+            return parse_answers(out.get("data", {}).get("text/plain", ""), names)
+    return None
+
+
+def run_submission(nb: dict[str, Any], names: Sequence[str], limits: Limits) -> Execution:
+    """Execute ``nb`` (a JSON dict) under ``limits``; the answers ``names`` it gave.
+
+    Examples
+    --------
+    >>> from bookkit.notebooks import code_cell
+    >>> nb = {"cells": [code_cell("x = 6.3", "a"), code_cell("1/0", "b")], "metadata": {},
+    ...       "nbformat": 4, "nbformat_minor": 5}
+    >>> run = run_submission(nb, ["x"], Limits(cell_seconds=20))
+    >>> run.answers, run.status, run.message
+    ({'x': 6.3}, 'crashed', 'cell 2 raised ZeroDivisionError')
+    """
+    node = nbformat.from_dict(nb)
+    result = Execution()
+    with tempfile.TemporaryDirectory(prefix="bookkit-grade-") as workdir, \
+            tempfile.TemporaryDirectory(prefix="bookkit-spec-") as specs:
+        client = NotebookClient(
+            node, km=_kernel_manager(specs, limits), timeout=math.ceil(limits.cell_seconds),
+            startup_timeout=math.ceil(limits.startup_seconds), allow_errors=False,
+            shutdown_kernel="immediate", interrupt_on_timeout=False, record_timing=False,
+            resources={"metadata": {"path": workdir}})
+        start = time.perf_counter()
+        try:
+            with client.setup_kernel(env=scrubbed_env(workdir), cwd=workdir):
+                began = time.perf_counter()
+                result.kernel_seconds = began - start
+                _run_cells(client, node, names, limits, result)
+                if result.status in ("completed", "crashed"):
+                    final = _read(client, names, len(node.cells))
+                    if final is not None:
+                        result.answers = final
+                result.run_seconds = time.perf_counter() - began
+        except DeadKernelError as exc:
+            result.status, result.message = "died", f"the kernel died ({exc})"
+        except RuntimeError as exc:  # the kernel did not start
+            result.status, result.message = "died", f"the kernel did not start ({exc})"
+    return result
+
+
+def _run_cells(client: NotebookClient, node: Any, names: Sequence[str], limits: Limits,
+               result: Execution) -> None:
+    deadline = time.monotonic() + limits.notebook_seconds
+    for index, cell in enumerate(node.cells):
+        if cell.cell_type != "code" or not cell.source.strip():
+            continue
+        remaining = deadline - time.monotonic()
+        if remaining <= 0:
+            result.status = "timeout"
+            result.message = (f"the notebook ran longer than {limits.notebook_seconds:g} s "
+                              f"(stopped before cell {index + 1})")
+            return
+        client.timeout = max(1, math.ceil(min(limits.cell_seconds, remaining)))
+        try:
+            client.execute_cell(cell, index)
+        except CellTimeoutError:
+            which = ("the cell limit" if limits.cell_seconds <= remaining
+                     else "the notebook's limit")
+            result.status = "timeout"
+            result.message = f"cell {index + 1} was stopped at {which} ({client.timeout} s)"
+            return
+        except DeadKernelError:
+            result.status = "died"
+            result.message = f"the kernel died in cell {index + 1} (a limit was reached)"
+            return
+        except CellExecutionError as exc:
+            result.status = "crashed"
+            result.message = f"cell {index + 1} raised {exc.ename}"
+            return
+        if any(name in cell.source for name in names):
+            snapshot = _read(client, names, index)
+            if snapshot is not None:
+                result.answers = snapshot
