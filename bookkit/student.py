@@ -257,9 +257,8 @@ def build_student_edition(
     flags : sequence of str
         Build flags (``make student`` passes the Makefile's ``JB_FLAGS``).
     handouts : callable, optional
-        Called as ``handouts(out, sources, dangling, registry, changed)`` once the class
-        notebooks are written (``sources``: path -> notebook before removing solutions):
-        :mod:`bookkit.grading.handout` writes each student's own notebooks this way.
+        ``handouts(out, sources, dangling, registry, changed)``, called once the class notebooks
+        are written: :mod:`bookkit.grading.handout` writes each student's own notebooks.
 
     Returns
     -------

@@ -27,7 +27,7 @@ from typing import Any
 
 import nbformat
 from jupyter_client.kernelspec import KernelSpecManager
-from jupyter_client.manager import KernelManager
+from jupyter_client.manager import AsyncKernelManager
 from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 
@@ -98,7 +98,7 @@ def scrubbed_env(workdir: str) -> dict[str, str]:
     }
 
 
-def _kernel_manager(specs: str, limits: Limits) -> KernelManager:
+def _kernel_manager(specs: str, limits: Limits) -> AsyncKernelManager:
     folder = Path(specs) / KERNEL_NAME
     folder.mkdir(parents=True)
     cpu = math.ceil(limits.notebook_seconds + limits.startup_seconds) + 10
@@ -106,8 +106,8 @@ def _kernel_manager(specs: str, limits: Limits) -> KernelManager:
             "-f", "{connection_file}"]
     (folder / "kernel.json").write_text(json.dumps(
         {"argv": argv, "display_name": "graded (limited)", "language": "python"}))
-    return KernelManager(kernel_name=KERNEL_NAME,
-                         kernel_spec_manager=KernelSpecManager(kernel_dirs=[specs]))
+    return AsyncKernelManager(kernel_name=KERNEL_NAME,
+                              kernel_spec_manager=KernelSpecManager(kernel_dirs=[specs]))
 
 
 def _read(client: NotebookClient, names: Sequence[str], index: int) -> dict[str, Any] | None:
@@ -135,7 +135,7 @@ def run_submission(nb: dict[str, Any], names: Sequence[str], limits: Limits) -> 
     >>> run.answers, run.status, run.message
     ({'x': 6.3}, 'crashed', 'cell 2 raised ZeroDivisionError')
     """
-    node = nbformat.from_dict(nb)
+    node = nbformat.reads(json.dumps(nb), as_version=4)  # sources joined into strings
     result = Execution()
     with tempfile.TemporaryDirectory(prefix="bookkit-grade-") as workdir, \
             tempfile.TemporaryDirectory(prefix="bookkit-spec-") as specs:
@@ -146,7 +146,8 @@ def run_submission(nb: dict[str, Any], names: Sequence[str], limits: Limits) -> 
             resources={"metadata": {"path": workdir}})
         start = time.perf_counter()
         try:
-            with client.setup_kernel(env=scrubbed_env(workdir), cwd=workdir):
+            # cleanup_kc: shut the kernel down at the end although the manager is ours
+            with client.setup_kernel(env=scrubbed_env(workdir), cwd=workdir, cleanup_kc=True):
                 began = time.perf_counter()
                 result.kernel_seconds = began - start
                 _run_cells(client, node, names, limits, result)

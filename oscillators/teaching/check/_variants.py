@@ -49,7 +49,7 @@ class Range:
 
     @property
     def count(self) -> int:
-        return int(round((self.high - self.low) / self.step)) + 1
+        return round((self.high - self.low) / self.step) + 1
 
     def value(self, i: int) -> float:
         """The ``i``-th value (0 <= i < count)."""

@@ -18,11 +18,11 @@ from oscillators.teaching.check._answers import (
     canonical,
 )
 from oscillators.teaching.check._evaluation import same_function
-from oscillators.teaching.check._variants import Range, variants
 from oscillators.teaching.check._judge import guarded, judge_number
 from oscillators.teaching.check._judge_formula import judge_formula
 from oscillators.teaching.check._params import finite_param, positive_param, rtol_param, text_param
 from oscillators.teaching.check._result import CheckResult, Unreadable, correct_result, wrong_result
+from oscillators.teaching.check._variants import Range, variants
 
 __all__ = []
 

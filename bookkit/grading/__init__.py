@@ -1,0 +1,30 @@
+"""Per-student variants, and batch grading of the notebooks students hand in.
+
+- :mod:`~bookkit.grading.roster`, :mod:`~bookkit.grading.secret`: who is in the course,
+  and the secret that keys every HMAC;
+- :mod:`~bookkit.grading.variants`, :mod:`~bookkit.grading.signature`,
+  :mod:`~bookkit.grading.handout`: each student's own numbers, drawn within the ranges
+  the checkers declare, signed into their notebooks (``make student ROSTER=...``);
+- :mod:`~bookkit.grading.kernel`, :mod:`~bookkit.grading.extract`,
+  :mod:`~bookkit.grading.judge`, :mod:`~bookkit.grading.grade_one`: one submission run in
+  a fresh limited kernel, its answers read as plain data and judged in the grader;
+- :mod:`~bookkit.grading.batch`, :mod:`~bookkit.grading.gradebook`,
+  :mod:`~bookkit.grading.cli`: a whole folder, locally on all cores or on dask, into
+  ``gradebook.csv``, feedback files and a summary (``make grade SUBMISSIONS=...``).
+
+Examples
+--------
+>>> from bookkit.grading import Limits, grade_one, read_roster
+>>> Limits().memory_mb
+2048
+"""
+
+from bookkit.grading.batch import Batch, grade_batch
+from bookkit.grading.grade_one import grade_one
+from bookkit.grading.kernel import Limits
+from bookkit.grading.record import Record, Status
+from bookkit.grading.roster import Student, read_roster
+from bookkit.grading.secret import load_secret
+
+__all__ = ["Batch", "Limits", "Record", "Status", "Student", "grade_batch", "grade_one",
+           "load_secret", "read_roster"]
