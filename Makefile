@@ -56,7 +56,18 @@ clean:
 	rm -rf _build
 
 # the student edition in _student/: exercise solutions removed, answer cells with checkers
-# added, HTML built with the same flags; other values e.g. STUDENT_ARGS="--set 5.3:eps=0.2"
-.PHONY: student
+# added, HTML built with the same flags; other values e.g. STUDENT_ARGS="--set 5.3:eps=0.2".
+# With ROSTER=roster.csv (and SECRET=file or $$BOOKKIT_COURSE_SECRET) every student also
+# gets their own numbers: _student/students/<id>/, table _student/variants.csv
+.PHONY: student grade
 student: $(STAMP)
-	$(PY) -m bookkit.student --jb-flags="$(JB_FLAGS)" $(STUDENT_ARGS)
+	$(PY) -m $(if $(ROSTER),bookkit.grading.handout --roster "$(ROSTER)" $(if $(SECRET),\
+	--secret-file "$(SECRET)"),bookkit.student) --jb-flags="$(JB_FLAGS)" $(STUDENT_ARGS)
+
+# grade the notebooks handed in: make grade SUBMISSIONS=folder ROSTER=roster.csv
+# [SECRET=file] [GRADES=_grades] [GRADE_ARGS="--scheduler tcp://host:8786"]
+grade: $(STAMP)
+	@test -n "$(SUBMISSIONS)" -a -n "$(ROSTER)" || { echo "usage: make grade \
+	SUBMISSIONS=folder ROSTER=roster.csv [SECRET=file] [GRADES=_grades]"; exit 2; }
+	$(PY) -m bookkit.grading "$(SUBMISSIONS)" --roster "$(ROSTER)" $(if $(SECRET),\
+	--secret-file "$(SECRET)") --out "$(or $(GRADES),_grades)" $(GRADE_ARGS)

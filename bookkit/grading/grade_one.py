@@ -18,11 +18,12 @@ from typing import Any
 
 import nbformat
 
-from bookkit.answers import answer_variable
+from bookkit.answers import answer_variable, question_cells
 from bookkit.grading.judge import judge_answers
 from bookkit.grading.kernel import Limits, run_submission
 from bookkit.grading.record import Record, Status
 from bookkit.grading.signature import Stamp, read_stamp, verify
+from bookkit.notebooks import cell_source
 from oscillators.teaching import check
 
 __all__ = ["Graded", "Screened", "grade_one", "grade_submission", "owner_of", "screen"]
@@ -147,7 +148,10 @@ def grade_submission(path: str | Path, folder: str | Path, roster: Collection[st
     assert found.stamp is not None and found.nb is not None
     questions = registry[found.stamp.exercise]
     names = [answer_variable(found.stamp.exercise, q.key) for q in questions]
-    run = run_submission(found.nb, names, limits or Limits())
+    handed = question_cells(found.stamp.exercise, [
+        q.with_params(**found.stamp.params.get(q.key, {})) for q in questions])
+    checks = {cell_source(c) for c in handed if "student-check" in c["metadata"].get("tags", [])}
+    run = run_submission(found.nb, names, limits or Limits(), skip=checks)
     start = time.perf_counter()
     records = judge_answers(found.file, found.stamp, questions, run)
     return Graded(records, run.kernel_seconds, run.run_seconds, time.perf_counter() - start)

@@ -20,7 +20,7 @@ import os
 import sys
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -123,8 +123,13 @@ def _read(client: NotebookClient, names: Sequence[str], index: int) -> dict[str,
     return None
 
 
-def run_submission(nb: dict[str, Any], names: Sequence[str], limits: Limits) -> Execution:
+def run_submission(nb: dict[str, Any], names: Sequence[str], limits: Limits,
+                   skip: Collection[str] = ()) -> Execution:
     """Execute ``nb`` (a JSON dict) under ``limits``; the answers ``names`` it gave.
+
+    Code cells whose source is in ``skip`` are not run: the grader passes the check cells
+    it handed out, which only print a verdict in the kernel (the grader judges in its own
+    process), when the student left them unchanged.
 
     Examples
     --------
@@ -150,7 +155,7 @@ def run_submission(nb: dict[str, Any], names: Sequence[str], limits: Limits) -> 
             with client.setup_kernel(env=scrubbed_env(workdir), cwd=workdir, cleanup_kc=True):
                 began = time.perf_counter()
                 result.kernel_seconds = began - start
-                _run_cells(client, node, names, limits, result)
+                _run_cells(client, node, names, limits, result, frozenset(skip))
                 if result.status in ("completed", "crashed"):
                     final = _read(client, names, len(node.cells))
                     if final is not None:
@@ -164,10 +169,10 @@ def run_submission(nb: dict[str, Any], names: Sequence[str], limits: Limits) -> 
 
 
 def _run_cells(client: NotebookClient, node: Any, names: Sequence[str], limits: Limits,
-               result: Execution) -> None:
+               result: Execution, skip: frozenset[str]) -> None:
     deadline = time.monotonic() + limits.notebook_seconds
     for index, cell in enumerate(node.cells):
-        if cell.cell_type != "code" or not cell.source.strip():
+        if cell.cell_type != "code" or not cell.source.strip() or cell.source in skip:
             continue
         remaining = deadline - time.monotonic()
         if remaining <= 0:
