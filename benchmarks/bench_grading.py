@@ -73,7 +73,8 @@ def main() -> int:
     print(f"{args.students} submissions graded in {wall:.1f} s on {args.workers} workers "
           f"(goal <= {GOAL:g} s: {met}); {args.students / wall:.2f} per second")
     print(f"per submission (mean of one worker): kernel start {kernel:.2f} s, execution "
-          f"{run:.2f} s, judging {judge:.3f} s")
+          f"{run:.2f} s, judging {judge:.3f} s; machine load average during the run "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     if wrong:
         print(f"ERROR: {len(wrong)} submissions did not get their points: {wrong[:5]}")
         return 1

@@ -105,7 +105,9 @@ def graded(tmp_path_factory: pytest.TempPathFactory) -> dict:
     s06["metadata"][METADATA_KEY]["params"]["period"]["eps"] = 0.1 + 0.05
     submit("s06_exercise-5-03-edited.ipynb", s06)
     (subs / "README.md").write_text("collected on Monday")
-    batch = grade_batch(subs, IDS, SECRET, limits=LIMITS, workers=2)
+    with pytest.MonkeyPatch.context() as env:  # the grader has the secret in its environment
+        env.setenv(SECRET_ENV, SECRET.decode())
+        batch = grade_batch(subs, IDS, SECRET, limits=LIMITS, workers=2)
     return {"batch": batch, "subs": subs, "base": base,
             "rows": {(r.file, r.question): r for r in batch.records}}
 
