@@ -94,7 +94,7 @@ def package_benchmarks() -> list[str]:
     patterns = {"bench_ensemble.py": r"speed ratio.*",
                 "bench_limit_cycle.py": r"at 1e-9 relative accuracy.*",
                 "bench_lindstedt.py": r"order  8:.*|highest order.*",
-                "bench_grading.py": r"\d+ submissions graded.*|per submission.*"}
+                "bench_grading.py": r"\d+ submissions graded.*|per submission.*|CPU time.*"}
     for script, pattern in patterns.items():
         _, out = run([sys.executable, str(ROOT / "benchmarks" / script)], ROOT)
         for line in out.splitlines():

@@ -87,6 +87,8 @@ def graded(tmp_path_factory: pytest.TempPathFactory) -> dict:
     _set(s02, "period", 6.0)
     _set(s02, "energy", "__import__('os')")
     _set(s02, "x1", FORMULAS["x1"])
+    edited = next(c for c in s02["cells"] if c.get("id") == "student-5-3-turning-point-c")
+    edited["source"] = f"answer_5_3_turning_point = {_right('s02')['turning-point']!r}\n"
     submit("s02/exercise-5-03.ipynb", s02)                   # omega2 etc. left at None
     (subs / "s02_notes.txt").write_text("my notes")
     for s, bad in (("s03", "hog = bytearray(3 * 2**30)"), ("s04", "while True:\n    pass")):
@@ -122,7 +124,8 @@ def test_right_answers_get_every_point(graded):
 
 def test_wrong_unreadable_and_missing_answers(graded):
     got = _statuses(graded, "s02/exercise-5-03.ipynb")
-    assert got == {"energy": ("unreadable", 0), "turning-point": ("missing answer", 0),
+    # an unchanged check cell of the handout is not run, an edited one is (turning-point)
+    assert got == {"energy": ("unreadable", 0), "turning-point": ("correct", 1),
                    "period": ("wrong", 0), "x1": ("correct", 1), "omega2": ("missing answer", 0),
                    "series-period": ("missing answer", 0)}
 
@@ -195,7 +198,7 @@ def test_feedback_and_summary(graded, tmp_path):
     text = (folder / "s02.md").read_text()
     assert "your answer `6.0`: wrong" in text and "Hint:" in text
     right = _right("s02")
-    for key in ("period", "energy", "turning-point"):  # the right numbers are not given away
+    for key in ("period", "energy", "series-period"):  # the right numbers are not given away
         assert f"{right[key]:.4f}"[:-1] not in text
     assert "s01" not in (folder / "s06.md").read_text()
     assert SECRET.decode() not in "".join(p.read_text() for p in folder.iterdir())
