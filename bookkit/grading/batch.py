@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from bookkit.grading.grade_one import Graded, grade_submission, screen
+from bookkit.grading.grade_one import Graded, grade_submission, owner_of, screen
 from bookkit.grading.kernel import Limits
 from bookkit.grading.record import Record, Status
 
@@ -42,6 +42,25 @@ class Batch:
     @property
     def files(self) -> int:
         return len({r.file for r in self.records})
+
+
+@dataclass(frozen=True)
+class _Guarded:
+    """One job that never raises: a failure of the grader itself (not of the submission,
+    which :func:`grade_submission` reports) becomes a record, so the batch goes on."""
+
+    work: Any
+    folder: Path
+    roster: frozenset[str]
+
+    def __call__(self, path: Path) -> Graded:
+        try:
+            return self.work(path)
+        except Exception as exc:
+            file = path.relative_to(self.folder)
+            return Graded([Record(file=file.as_posix(), student=owner_of(file, self.roster) or "",
+                                  status=Status.GRADER_ERROR,
+                                  message=f"the grader failed: {type(exc).__name__}: {exc}")])
 
 
 def _run(jobs: Sequence[Path], work: Any, workers: int | None, scheduler: Any) -> list[Graded]:
@@ -111,8 +130,8 @@ def grade_batch(folder: str | Path, roster: Collection[str], secret: bytes, *,
             continue
         first[key] = found.file
         jobs.append(path)
-    work = functools.partial(grade_submission, folder=folder, roster=roster, secret=secret,
-                             limits=limits or Limits())
+    work = _Guarded(functools.partial(grade_submission, folder=folder, roster=roster,
+                                      secret=secret, limits=limits or Limits()), folder, roster)
     graded = _run(jobs, work, workers, scheduler)
     by_file = dict(early)
     for path, result in zip(jobs, graded, strict=True):

@@ -33,6 +33,7 @@ class Status:
     DUPLICATE = "duplicate"
     UNKNOWN_STUDENT = "unknown student"
     UNKNOWN_EXERCISE = "unknown exercise"
+    GRADER_ERROR = "grader error"
 
 
 #: The gradebook's columns, in order (the first six are the ones an instructor sorts by).

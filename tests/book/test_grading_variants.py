@@ -100,3 +100,14 @@ def test_a_bad_roster_is_refused(tmp_path, text, message):
     path.write_text(text)
     with pytest.raises(ValueError, match=message):
         read_roster(path)
+
+
+def test_a_failure_of_the_grader_itself_is_a_row_and_the_batch_goes_on(tmp_path):
+    from bookkit.grading.batch import _Guarded
+
+    def broken(path):
+        raise RuntimeError("no port left")
+
+    records = _Guarded(broken, tmp_path, frozenset({"s01"}))(tmp_path / "s01_a.ipynb").records
+    assert [(r.file, r.student, r.status) for r in records] == [
+        ("s01_a.ipynb", "s01", "grader error")]

@@ -27,6 +27,9 @@ does not). A wrong answer gets a hint that never contains the reference.
 
 :data:`QUESTIONS` lists, per exercise (``"5.1"`` … ``"5.12"``), the questions of the
 student edition: a prompt, the checker and its parameters (see :mod:`bookkit.student`).
+:data:`VARIANTS` holds what a checker with numeric parameters declares next to its
+definition: the :class:`Range` of each parameter within which the exercise keeps its
+regime, and its reference answer (per-student variants, see ``bookkit.grading``).
 
 Examples
 --------
