@@ -50,7 +50,7 @@ def judge_answers(file: str, stamp: Stamp, questions: Sequence[check.Question],
         if value is None:
             status = _STOPPED.get(run.status, Status.MISSING)
             message = (f"Not reached: {run.message}." if run.status != "completed"
-                       else "No answer: the answer variable was not set.")
+                       else "No answer: the answer cell still holds None, or was not run.")
             records.append(Record(**base, status=status, message=message))
             continue
         if value is NOT_PLAIN:
