@@ -284,6 +284,21 @@ def averaging(f: Any, *, a: Any = None) -> AveragingResult:
     >>> round(r.envelope(4.0, 1.0), 6)
     2.350356
     """
+    try:
+        hash((f, a))
+    except TypeError:
+        return _averaging(f, a)
+    return _averaging_cached(f, a)
+
+
+@functools.lru_cache(maxsize=32)
+def _averaging_cached(f: Any, a: Any) -> AveragingResult:
+    """:func:`averaging` of a hashable ``f``, remembered: the symbolic means of one ``f``
+    are the same for every ``eps`` and start (an explorer's frames ask for them again)."""
+    return _averaging(f, a)
+
+
+def _averaging(f: Any, a: Any) -> AveragingResult:
     symbol = _amplitude_symbol(a)
     source = _as_input(f)
     if callable(source) and not isinstance(source, sp.Basic):

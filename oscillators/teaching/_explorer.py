@@ -7,6 +7,12 @@ the chosen values (a ``ValueError``, e.g. no cycle for these parameters) prints 
 instead of breaking the widget. :func:`headless` builds an explorer outside a notebook
 (a script, a doctest) without printing anything.
 
+With ``static=True`` the same call gives the explorer's static twin for pages without a
+kernel: the drawing precomputed over a grid of the first control's values
+(:func:`~oscillators.teaching.sweep.sweep`), in matplotlib's HTML player
+(:func:`~oscillators.teaching.player.player`). Same drawing function, same controls: the
+twin shows what the slider would.
+
 Examples
 --------
 >>> import ipywidgets as w
@@ -34,6 +40,9 @@ from typing import Any
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
+from oscillators.teaching.player import player
+from oscillators.teaching.sweep import sweep
+
 __all__ = []
 
 
@@ -43,8 +52,11 @@ def explorer(
     *,
     errors: tuple[type[BaseException], ...] = (ValueError,),
     failure: str = "cannot draw",
+    static: bool = False,
+    alt: str = "",
+    frames: int = 16,
 ) -> Any:
-    """Controls in a row above an output area showing ``draw(*values)``.
+    """Controls in a row above an output area showing ``draw(*values)``, or its static twin.
 
     Parameters
     ----------
@@ -58,13 +70,23 @@ def explorer(
         ``f"{failure}: {error}"``.
     failure : str
         The start of that message.
+    static : bool
+        Give the static twin instead: ``draw`` over a grid of about ``frames`` values of
+        the first control, the others at their values, in an HTML player.
+    alt : str
+        For the static twin: what the figure shows (the frames' alt text).
+    frames : int
+        For the static twin: about how many values.
 
     Returns
     -------
-    ipywidgets.VBox
+    ipywidgets.VBox or Player
         ``children[0]`` is the row of controls, ``children[-1]`` the output area. It is
-        drawn once for the initial values.
+        drawn once for the initial values. With ``static``, a
+        :class:`~oscillators.teaching.player.Player`.
     """
+    if static:
+        return player(sweep(draw, controls, n=frames, errors=errors, failure=failure), alt=alt)
     import ipywidgets as w
     from IPython.display import display
 

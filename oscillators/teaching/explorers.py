@@ -1,11 +1,13 @@
 """Interactive explorers for live notebooks (ipywidgets).
 
 Each explorer is a thin widget around a drawing function of :mod:`oscillators.figures`:
-it redraws that figure when a slider moves. In the static HTML a chapter shows the
-drawing for the default values; run the notebook in JupyterLab or Colab to move the
-sliders. Every explorer returns an ``ipywidgets.VBox``: ``children[0]`` is the row of
-controls, ``children[-1]`` the output area; the parameters set the controls' initial
-values. :func:`oscillators.teaching._explorer.headless` builds one in a script or a
+it redraws that figure when a slider moves; run the notebook in JupyterLab or Colab to
+move the sliders. Every explorer returns an ``ipywidgets.VBox``: ``children[0]`` is the row
+of controls, ``children[-1]`` the output area; the parameters set the controls' initial
+values. With ``static=True`` the same call returns the explorer's static twin for the
+HTML pages (a :class:`~oscillators.teaching.player.Player`): the figure precomputed over a
+grid of the first slider's values, the others at the given values, in matplotlib's HTML
+player. :func:`oscillators.teaching._explorer.headless` builds one in a script or a
 doctest without printing anything.
 
 Examples
@@ -14,7 +16,7 @@ Examples
 >>> matplotlib.use("Agg")
 >>> import inspect
 >>> list(inspect.signature(duffing_explorer).parameters)
-['eps', 'a', 'order', 't_end']
+['eps', 'a', 'order', 't_end', 'static']
 """
 
 from __future__ import annotations
@@ -49,7 +51,7 @@ __all__ = [
 
 
 def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
-                     t_end: float = 60.0) -> Any:
+                     t_end: float = 60.0, static: bool = False) -> Any:
     """Sliders for ε, a and the order; redraws
     :func:`~oscillators.figures.draw_duffing_comparison`.
 
@@ -63,6 +65,8 @@ def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
         Order of the Lindstedt-Poincaré approximation, 0 to 6.
     t_end : float
         Length of the comparison (fixed).
+    static : bool
+        The static twin instead, over ε.
 
     Examples
     --------
@@ -78,16 +82,21 @@ def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
                 w.IntSlider(value=order, min=0, max=6, description="order")]
     # a ValueError: e.g. a softening spring above its separatrix
     return explorer(lambda e, a_, n: draw_duffing_comparison(e, a_, order=n, t_end=t_end),
-                    controls, failure="no periodic solution")
+                    controls, failure="no periodic solution", static=static,
+                    alt=f"Duffing's equation for a = {a:g}: the exact solution and the order "
+                        f"{order} Lindstedt–Poincaré approximation against time (upper panel) "
+                        "and their difference with its running maximum (lower panel)")
 
 
-def hoop_explorer(omega: float = 2.0) -> Any:
+def hoop_explorer(omega: float = 2.0, static: bool = False) -> Any:
     """A slider for the spin rate ω of the hoop; redraws :func:`~oscillators.figures.draw_hoop`.
 
     Parameters
     ----------
     omega : float
         Spin rate, 0 to 3 (the bottom turns unstable at 1).
+    static : bool
+        The static twin instead, over ω.
 
     Examples
     --------
@@ -99,11 +108,15 @@ def hoop_explorer(omega: float = 2.0) -> Any:
     import ipywidgets as w
 
     return explorer(draw_hoop,
-                    [w.FloatSlider(value=omega, min=0.0, max=3.0, step=0.05, description="ω")])
+                    [w.FloatSlider(value=omega, min=0.0, max=3.0, step=0.05, description="ω")],
+                    static=static,
+                    alt="Bead on the rotating hoop: the modified potential over θ from −π to π "
+                        "and the phase portrait below it, whose centres split in two once ω "
+                        "passes 1")
 
 
 def envelope_explorer(
-    f: Any = "(1 - x**2)*v", eps: float = 0.1, a0: float = 4.0
+    f: Any = "(1 - x**2)*v", eps: float = 0.1, a0: float = 4.0, static: bool = False
 ) -> Any:
     """Sliders for ``eps`` and ``a0``; redraws
     :func:`~oscillators.figures.draw_envelope_comparison` for the damping ``f(x, v)``.
@@ -116,22 +129,27 @@ def envelope_explorer(
         Small parameter, 0.01 to 1.
     a0 : float
         Initial amplitude, 0.1 to 5.
+    static : bool
+        The static twin instead, over ε.
 
     Examples
     --------
     >>> import inspect
     >>> from oscillators.teaching.explorers import envelope_explorer
     >>> {k: p.default for k, p in inspect.signature(envelope_explorer).parameters.items()}
-    {'f': '(1 - x**2)*v', 'eps': 0.1, 'a0': 4.0}
+    {'f': '(1 - x**2)*v', 'eps': 0.1, 'a0': 4.0, 'static': False}
     """
     import ipywidgets as w
 
     controls = [w.FloatSlider(value=eps, min=0.01, max=1.0, step=0.01, description="ε"),
                 w.FloatSlider(value=a0, min=0.1, max=5.0, step=0.05, description="a₀")]
-    return explorer(lambda e, a: draw_envelope_comparison(f, e, a), controls)
+    return explorer(lambda e, a: draw_envelope_comparison(f, e, a), controls, static=static,
+                    alt=f"x'' + x = ε·({f}) started at x = {a0:g}: the simulated x(t) with the "
+                        "averaged amplitude ±a(εt) dashed (upper panel) and the difference "
+                        "between the maxima of x(t) and that envelope (lower panel)")
 
 
-def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
+def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0, static: bool = False) -> Any:
     """A logarithmic slider for ``mu`` (1 to 1000); redraws
     :func:`~oscillators.figures.draw_relaxation_comparison`.
 
@@ -141,6 +159,8 @@ def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
         The damping function of ``x'' + x + mu phi(x) x' = 0`` (fixed; analysed once).
     mu : float
         Initial ``mu``.
+    static : bool
+        The static twin instead, over μ.
 
     Examples
     --------
@@ -155,10 +175,14 @@ def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
     result = phi if isinstance(phi, RelaxationResult) else relaxation(phi)
     return explorer(lambda m: draw_relaxation_comparison(result, m),
                     [w.FloatLogSlider(value=mu, base=10, min=0, max=3, step=0.05,
-                                      description="μ")])
+                                      description="μ")], static=static,
+                    alt=f"x'' + x + μ·({result.phi})·x' = 0: the numerical limit cycle and the "
+                        "slow–fast cycle as x against t/μ over one period (left) and in the "
+                        "Liénard plane, slow motion along the curve w = Φ(x) and horizontal "
+                        "jumps (right)")
 
 
-def damped_pendulum_explorer(delta: float = 0.1) -> Any:
+def damped_pendulum_explorer(delta: float = 0.1, static: bool = False) -> Any:
     """A slider for Lehr's damping ratio; redraws
     :func:`~oscillators.figures.draw_damped_pendulum`.
 
@@ -166,6 +190,8 @@ def damped_pendulum_explorer(delta: float = 0.1) -> Any:
     ----------
     delta : float
         Damping ratio, 0 to 1.5 (six starts, integrated to ``t = 30``).
+    static : bool
+        The static twin instead, over δ.
 
     Examples
     --------
@@ -177,10 +203,14 @@ def damped_pendulum_explorer(delta: float = 0.1) -> Any:
     import ipywidgets as w
 
     return explorer(lambda d: draw_damped_pendulum(d, n_starts=6, t_end=30.0, density=0.5),
-                    [w.FloatSlider(value=delta, min=0.0, max=1.5, step=0.05, description="δ")])
+                    [w.FloatSlider(value=delta, min=0.0, max=1.5, step=0.05, description="δ")],
+                    static=static,
+                    alt="Damped pendulum: streamlines of the vector field, phase curves and "
+                        "the separatrices of the saddles in the plane (left), and the same "
+                        "curves wrapped on the cylinder (right)")
 
 
-def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
+def coulomb_explorer(c0: float = 0.5, x0: float = -4.2, static: bool = False) -> Any:
     """Sliders for ``f0/k`` and the release point; redraws
     :func:`~oscillators.figures.draw_coulomb`.
 
@@ -191,6 +221,8 @@ def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
     x0 : float
         Release point (at rest), -6 to 6; a release inside the sticky zone prints why
         nothing moves instead of a figure.
+    static : bool
+        The static twin instead, over ``f0/k``.
 
     Examples
     --------
@@ -203,10 +235,16 @@ def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
 
     return explorer(draw_coulomb,
                     [w.FloatSlider(value=c0, min=0.05, max=1.5, step=0.05, description="f0/k"),
-                     w.FloatSlider(value=x0, min=-6.0, max=6.0, step=0.1, description="x0")])
+                     w.FloatSlider(value=x0, min=-6.0, max=6.0, step=0.1, description="x0")],
+                    static=static,
+                    alt=f"Coulomb friction, released at rest from x = {x0:g}: the parabola of "
+                        "the potential energy with the straight energy lines that give the "
+                        "turning points (left) and the half circles of the phase curve with a "
+                        "simulation (right)")
 
 
-def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "linear") -> Any:
+def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "linear",
+                       static: bool = False) -> Any:
     """Sliders for ``alpha`` and the release point, and the potential; redraws
     :func:`~oscillators.figures.draw_turbulent`.
 
@@ -218,6 +256,8 @@ def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "l
         Release point, -3.1 to 3.1.
     potential : {"linear", "pendulum"}
         The restoring force (a dropdown).
+    static : bool
+        The static twin instead, over α.
 
     Examples
     --------
@@ -232,10 +272,13 @@ def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "l
     controls = [w.FloatSlider(value=alpha, min=0.1, max=3.0, step=0.1, description="α"),
                 w.FloatSlider(value=x0, min=-3.1, max=3.1, step=0.05, description="x0"),
                 w.Dropdown(options=["linear", "pendulum"], value=potential, description="U")]
-    return explorer(draw_turbulent, controls)
+    return explorer(draw_turbulent, controls, static=static,
+                    alt=f"Quadratic damping, {potential} restoring force, released from x = "
+                        f"{x0:g}: the staircase of the curves U*± that gives the turning points "
+                        "(left) and the simulated motion with its turning points (right)")
 
 
-def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0) -> Any:
+def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0, static: bool = False) -> Any:
     """Sliders for ``mu`` (log scale) and the start ``x0``; redraws
     :func:`~oscillators.figures.draw_van_der_pol`.
 
@@ -245,6 +288,8 @@ def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0) -> Any:
         Initial ``mu``; the logarithmic slider runs from 0.01 to about 31.6.
     x0 : float
         Start ``(x0, 0)``, 0.1 to 5.
+    static : bool
+        The static twin instead, over μ.
 
     Examples
     --------
@@ -257,10 +302,12 @@ def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0) -> Any:
 
     controls = [w.FloatLogSlider(value=mu, base=10, min=-2, max=1.5, step=0.05, description="μ"),
                 w.FloatSlider(value=x0, min=0.1, max=5.0, step=0.1, description="x(0)")]
-    return explorer(lambda m, x: draw_van_der_pol(m, start=(x, 0.0)), controls)
+    return explorer(lambda m, x: draw_van_der_pol(m, start=(x, 0.0)), controls, static=static,
+                    alt=f"van der Pol's equation started at ({x0:g}, 0): the phase curve "
+                        "winding onto the limit cycle (left) and x(t) (right)")
 
 
-def stick_slip_explorer(v0: float = 0.5, delta: float = 0.01) -> Any:
+def stick_slip_explorer(v0: float = 0.5, delta: float = 0.01, static: bool = False) -> Any:
     """Sliders for the belt speed ``v0`` and the damping ``delta``; redraws
     :func:`~oscillators.figures.draw_stick_slip`.
 
@@ -270,6 +317,8 @@ def stick_slip_explorer(v0: float = 0.5, delta: float = 0.01) -> Any:
         Belt speed, 0.05 to 1.5.
     delta : float
         Damping ratio, 0 to 0.2; where there is no stick-slip cycle the output says so.
+    static : bool
+        The static twin instead, over ``v0``.
 
     Examples
     --------
@@ -284,4 +333,7 @@ def stick_slip_explorer(v0: float = 0.5, delta: float = 0.01) -> Any:
                 w.FloatSlider(value=delta, min=0.0, max=0.2, step=0.005, description="δ",
                               readout_format=".3f")]
     # NoCycleError is a ValueError
-    return explorer(draw_stick_slip, controls, failure="no stick-slip cycle")
+    return explorer(draw_stick_slip, controls, failure="no stick-slip cycle", static=static,
+                    alt=f"Stick-slip oscillator on a belt, damping δ = {delta:g}: the phase "
+                        "portrait with the stick-slip cycle (left) and the velocity against "
+                        "time with the stick phases shaded (right)")
