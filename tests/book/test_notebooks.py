@@ -115,9 +115,16 @@ def test_textbook_figure_captions_name_the_figure():
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
 def test_explorer_cells_run_only_live(path):
     # An ipywidgets explorer needs a live front end; executed headless (book build, nbval)
-    # nbclient was seen to stall for a whole cell timeout after one. The static default
-    # figure is drawn by the cell before it; the widgets are tested headlessly in tests/.
+    # nbclient was seen to stall for a whole cell timeout after one. Its static twin (the
+    # same call with static=True, matplotlib's HTML player) runs in the book build, shows
+    # only its output, and is left to the build by nbval (its frames take seconds) and out
+    # of the student edition; the widgets are tested headlessly in tests/.
     for cell in code_cells(nbf.load(path)):
         if "_explorer(" in source(cell):
             tags = cell["metadata"].get("tags", [])
-            assert "skip-execution" in tags and "nbval-skip" in tags, source(cell)[:60]
+            if source(cell).rstrip().endswith("static=True)"):
+                assert {"remove-input", "nbval-skip", "remove-from-student"} <= set(tags), \
+                    source(cell)[:60]
+                assert "skip-execution" not in tags, source(cell)[:60]
+            else:
+                assert "skip-execution" in tags and "nbval-skip" in tags, source(cell)[:60]
