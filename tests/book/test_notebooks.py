@@ -122,7 +122,7 @@ def test_explorer_cells_run_only_live(path):
     for cell in code_cells(nbf.load(path)):
         if "_explorer(" in source(cell):
             tags = cell["metadata"].get("tags", [])
-            if source(cell).rstrip().endswith("static=True)"):
+            if re.search(r"\bstatic=True\s*,?\s*\)\s*$", source(cell)):
                 assert {"remove-input", "nbval-skip", "remove-from-student"} <= set(tags), \
                     source(cell)[:60]
                 assert "skip-execution" not in tags, source(cell)[:60]

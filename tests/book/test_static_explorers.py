@@ -31,7 +31,8 @@ def _calls(page: str) -> tuple[list[str], list[str]]:
     for cell in json.loads(source.read_text())["cells"]:
         match = _CALL.match("".join(cell["source"])) if cell["cell_type"] == "code" else None
         if match:
-            (twins if match[2].endswith("static=True") else live).append(match[1])
+            static = re.search(r"\bstatic=True\s*,?\s*$", match[2])
+            (twins if static else live).append(match[1])
     return live, twins
 
 
