@@ -89,7 +89,7 @@ def test_every_image_has_an_alt_text_saying_what_it_shows(edition):
         require((STUDENT / "index.html").exists(),
                 "no student edition in _student/_build/html: run `make student`")
         site = STUDENT
-        least = 30
+        least = 20  # the solutions and their figures are not in it
     n, bad = problems(site)
     assert n >= least, f"only {n} images in {site}"
     assert bad == [], f"{len(bad)} of {n} images without a useful alt text:\n" + "\n".join(bad)
