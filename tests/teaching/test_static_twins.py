@@ -75,8 +75,9 @@ def test_the_grid_is_the_main_sliders_own_values_with_its_initial_one(sweeps):
     assert 1.0 in twin.values and 16 <= len(twin.values) <= 17
     assert twin.values[0] == pytest.approx(10 ** mu.min)
     assert twin.values[-1] == pytest.approx(10 ** mu.max)
+    mu.unobserve_all()  # no redraws: only the slider's own snapping is under test
     for v in twin.values:  # the live slider reaches each value exactly
-        headless(setattr, mu, "value", v)
+        mu.value = v
         assert mu.value == v
 
 
