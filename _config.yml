@@ -84,5 +84,10 @@ sphinx:
     nb_execution_show_tb: true
     nb_merge_streams: true
     numfig: true
+    # The textbook's figures are numbered "Textbook Fig. 5.N" and its exercises "Exercise
+    # 5.N" from their labels (fig-5-N, ex-5-N; bookkit.numbering); the book's own captioned
+    # figures are counted separately, under a name of their own.
+    numfig_format:
+      figure: "Companion Fig. %s"
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]
