@@ -13,7 +13,12 @@ Nothing in :mod:`oscillators` imports this package. It holds:
   package changed);
 - the student edition: :mod:`bookkit.solutions` finds and removes the solutions,
   :mod:`bookkit.answers` writes the answer cells, :mod:`bookkit.student` builds the edition
-  (``python -m bookkit.student``).
+  (``python -m bookkit.student``);
+- :mod:`bookkit.figure_format`: figures at twice the resolution in a running kernel
+  (importing this package turns it on, since every chapter's first cell imports it);
+- the pieces the Sphinx extension registers: :mod:`bookkit.numbering` (textbook numbers
+  for figures and exercises), :mod:`bookkit.gallery` (the coverage page's thumbnails),
+  :mod:`bookkit.aria` (roles an accessibility audit accepts).
 
 Examples
 --------
@@ -26,6 +31,9 @@ True
 
 from bookkit.check_entry import SOURCES, CheckEntry
 from bookkit.checktable import CheckFailure, CheckTable
+from bookkit.figure_format import use_high_dpi
 from bookkit.textbook_values import printed_tolerance
+
+use_high_dpi()  # every chapter imports bookkit first: its figures are drawn for high DPI
 
 __all__ = ["SOURCES", "CheckEntry", "CheckFailure", "CheckTable", "printed_tolerance"]
