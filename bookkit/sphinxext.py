@@ -1,6 +1,6 @@
 """The book's Sphinx extension: the coverage page, and re-execution when the package changed.
 
-It does three things, registered by :func:`setup` (listed in ``_config.yml``):
+It does these things, registered by :func:`setup` (listed in ``_config.yml``):
 
 - **The coverage page.** While Sphinx reads the executed chapters it collects, per page,
   the check tables that :class:`bookkit.CheckTable` rendered (their rows travel as JSON in
@@ -8,7 +8,13 @@ It does three things, registered by :func:`setup` (listed in ``_config.yml``):
   ``book/coverage.md``) is replaced, once every page has been read, by the tables of
   :mod:`bookkit.coverage`: every textbook figure 5.1-5.32 with the page that regenerates it
   and what pins its data, and every checked value with its source and verdict. The
-  directive ``errata-table`` (on ``book/errata.md``) lists every erratum entry.
+  directive ``errata-table`` (on ``book/errata.md``) lists every erratum entry. The
+  directive ``figure-gallery`` (on the coverage page) shows the regenerated textbook figures
+  as thumbnails, each linked to its place (:mod:`bookkit.gallery`).
+- **Textbook numbers** for the textbook's figures and the exercises, instead of Sphinx's
+  running count (:mod:`bookkit.numbering`).
+- **Accessible markup** where docutils' roles fail an audit (:mod:`bookkit.aria`), and the
+  book's stylesheet (``bookkit/static/bookkit.css``).
 - **No stale outputs.** When the source of the packages changed since the last build
   (:func:`bookkit.package_hash.package_hash`), the notebook cache is emptied
   (:func:`bookkit.cache.fresh_cache`) and every notebook is marked outdated, since Sphinx
@@ -30,7 +36,7 @@ from sphinx.application import Sphinx
 from sphinx.environment import BuildEnvironment
 from sphinx.util.docutils import SphinxDirective
 
-from bookkit import coverage
+from bookkit import aria, coverage, gallery, numbering
 from bookkit.cache import fresh_cache
 from bookkit.package_hash import package_hash
 
@@ -38,6 +44,8 @@ __all__ = ["figure_pins", "setup"]
 
 #: A check table as CheckTable.to_html renders it; its rows travel as JSON in data-checks.
 CHECK_TABLE_HTML = re.compile(r'<table class="osc-checks" data-checks="([^"]*)"')
+#: The book's stylesheet, served from the site's _static.
+STATIC = pathlib.Path(__file__).resolve().parent / "static"
 
 
 class coverage_placeholder(nodes.General, nodes.Element):  # docutils names nodes in lower case
@@ -55,6 +63,19 @@ class CoverageTable(SphinxDirective):
 
     def run(self) -> list[nodes.Node]:
         return [coverage_placeholder()]
+
+
+class gallery_placeholder(nodes.General, nodes.Element):
+    """Replaced by the figure gallery when the doctree is resolved."""
+
+
+class FigureGallery(SphinxDirective):
+    """``figure-gallery``: thumbnails of the regenerated textbook figures, linked."""
+
+    has_content = False
+
+    def run(self) -> list[nodes.Node]:
+        return [gallery_placeholder()]
 
 
 class ErrataTable(SphinxDirective):
@@ -102,9 +123,12 @@ def _collect_checks(app: Sphinx, doctree: nodes.document) -> None:
         pins = figure_pins(json.loads(source.read_text(encoding="utf-8")))
         if pins:
             env.__dict__.setdefault("osc_pins", {})[env.docname] = pins
+    images = gallery.figure_images(doctree)
+    if images:
+        env.__dict__.setdefault("osc_images", {})[env.docname] = images
 
 
-_STORES = ("osc_checks", "osc_pins")
+_STORES = ("osc_checks", "osc_pins", "osc_images")
 
 
 def _purge(app: Sphinx, env: BuildEnvironment, docname: str) -> None:
@@ -128,6 +152,8 @@ def _resolve(app: Sphinx, doctree: nodes.document, fromdoc: str) -> None:
                             "computed", "tolerance", "verdict"],
                            coverage.check_rows(app, fromdoc), [16, 30, 9, 15, 14, 10, 6]),
         ])
+    for node in list(doctree.findall(gallery_placeholder)):
+        node.replace_self(gallery.gallery(app, fromdoc, coverage.N_FIGURES))
     for node in list(doctree.findall(errata_placeholder)):
         node.replace_self(coverage.table(
             ["where in the textbook", "the textbook prints", "corrected", "proved on",
@@ -170,8 +196,12 @@ def _outdated_by_package(app: Sphinx, env: BuildEnvironment, added: set[str],
     return [doc for doc in env.found_docs if str(env.doc2path(doc)).endswith(".ipynb")]
 
 
+def _add_static(app: Sphinx, config: Any) -> None:
+    config.html_static_path.append(str(STATIC))
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
-    """Register the directive ``coverage-table`` and the event handlers with Sphinx.
+    """Register the directives, the pieces of the book's modules and the event handlers.
 
     Parameters
     ----------
@@ -189,19 +219,26 @@ def setup(app: Sphinx) -> dict[str, Any]:
     ...     def __init__(self):
     ...         self.events = []
     ...         self.directives = []
-    ...     def add_node(self, node): pass
+    ...     def add_node(self, node, **kwargs): pass
     ...     def add_directive(self, name, cls): self.directives.append(name)
     ...     def connect(self, event, handler, priority=500): self.events.append(event)
+    ...     def __getattr__(self, name): return lambda *args, **kwargs: None
     >>> app = App()
     >>> setup(app)["parallel_read_safe"], app.directives
-    (True, ['coverage-table', 'errata-table'])
-    >>> app.events[:3]
-    ['doctree-read', 'env-purge-doc', 'env-get-outdated']
+    (True, ['coverage-table', 'errata-table', 'figure-gallery'])
+    >>> [e for e in app.events if e.startswith("doctree")]
+    ['doctree-read', 'doctree-resolved']
     """
+    numbering.setup(app)
+    aria.setup(app)
     app.add_node(coverage_placeholder)
     app.add_node(errata_placeholder)
+    app.add_node(gallery_placeholder)
     app.add_directive("coverage-table", CoverageTable)
     app.add_directive("errata-table", ErrataTable)
+    app.add_directive("figure-gallery", FigureGallery)
+    app.connect("config-inited", _add_static)
+    app.add_css_file("bookkit.css")
     app.connect("doctree-read", _collect_checks)
     app.connect("env-purge-doc", _purge)
     app.connect("env-get-outdated", _outdated_by_package)
