@@ -1,14 +1,16 @@
-"""Shared fixtures: the built site served on localhost (see builtsite.py)."""
+"""Shared fixtures: the built editions served on localhost (see builtsite.py)."""
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import http.server
+import pathlib
 import threading
 from collections.abc import Iterator
 
 import pytest
-from builtsite import require_site
+from builtsite import ROOT, require, require_site
 
 
 class _Quiet(http.server.SimpleHTTPRequestHandler):
@@ -16,10 +18,9 @@ class _Quiet(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-@pytest.fixture(scope="session")
-def site_url() -> Iterator[str]:
-    """Serve the built site on 127.0.0.1 (a free port) for the session."""
-    root = require_site()
+@contextlib.contextmanager
+def _serve(root: pathlib.Path) -> Iterator[str]:
+    """Serve ``root`` on 127.0.0.1 (a free port) until the block ends."""
     handler = functools.partial(_Quiet, directory=str(root))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     thread = threading.Thread(target=server.serve_forever, daemon=True)
@@ -29,3 +30,20 @@ def site_url() -> Iterator[str]:
     finally:
         server.shutdown()
         server.server_close()
+
+
+@pytest.fixture(scope="session")
+def site_url() -> Iterator[str]:
+    """Serve the built site on 127.0.0.1 (a free port) for the session."""
+    with _serve(require_site()) as url:
+        yield url
+
+
+@pytest.fixture(scope="session")
+def student_site_url() -> Iterator[str]:
+    """Serve the built student edition (``make student``) on 127.0.0.1 for the session."""
+    root = ROOT / "_student" / "_build" / "html"
+    require((root / "index.html").exists(),
+            "no student edition in _student/_build/html: run `make student`")
+    with _serve(root) as url:
+        yield url

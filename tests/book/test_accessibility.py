@@ -1,0 +1,108 @@
+"""An axe-core audit of every page of both built editions, in headless Chromium (issue #17).
+
+Each page of the full edition (``_build/html``) and of the student edition
+(``_student/_build/html``) is loaded in one browser context, one after the other, with every
+request to another host blocked and counted (none is allowed), its math typeset and its
+collapsed blocks opened, and audited by axe-core (``axe-playwright-python``, which ships
+axe, so nothing is downloaded) against WCAG 2.0 and 2.1, levels A and AA. The audit must
+find nothing. Images whose alt text is missing are reported as such (``image-alt``): alt
+texts come from the figure cells' metadata.
+"""
+
+from __future__ import annotations
+
+import pathlib
+from urllib.parse import urlparse
+
+import pytest
+from builtsite import ROOT, SITE
+from test_browser import LOCAL, browser  # noqa: F401 (browser: the fixture, reused)
+
+axe_api = pytest.importorskip("axe_playwright_python.sync_playwright")
+
+TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
+OPTIONS = {"runOnly": {"type": "tag", "values": TAGS}, "resultTypes": ["violations"]}
+STUDENT = ROOT / "_student" / "_build" / "html"
+# every collapsed block open (solutions, toggles, <details>), so that axe sees its content
+OPEN_ALL = """() => {
+  document.querySelectorAll('details').forEach(d => { d.open = true; });
+  document.querySelectorAll('.dropdown > .admonition-title, .toggle-button').forEach(
+    b => { if (!b.closest('.toggle-shown')) b.click(); });
+}"""
+
+
+def site_pages(root: pathlib.Path) -> list[str]:
+    """Every HTML page of a built site (not the theme's templates or the sources)."""
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*.html")
+                  if not {"_static", "_sources"} & set(p.relative_to(root).parts))
+
+
+def _is_redirect(root: pathlib.Path, path: str) -> bool:
+    return 'http-equiv="Refresh"' in (root / path).read_text(encoding="utf-8")
+
+
+def audit(chromium, base_url: str, root: pathlib.Path) -> tuple[list[str], list[str], int]:
+    """Audit every page of ``root``: (violations, blocked requests, pages audited)."""
+    axe = axe_api.Axe()
+    context = chromium.new_context(viewport={"width": 1280, "height": 900})
+    page = context.new_page()
+    external: list[str] = []
+
+    def route(r) -> None:
+        if (urlparse(r.request.url).hostname or "") in LOCAL or \
+                r.request.url.startswith(("data:", "blob:")):
+            r.continue_()
+        else:
+            external.append(r.request.url)
+            r.abort()
+
+    page.route("**/*", route)
+    found, audited = [], 0
+    try:
+        for path in site_pages(root):
+            if _is_redirect(root, path):  # index.html: only a refresh to the first chapter
+                continue
+            page.goto(f"{base_url}/{path}", wait_until="load")
+            if page.locator(".math").count():
+                page.wait_for_function("window.MathJax && MathJax.startup && "
+                                       "MathJax.startup.promise", timeout=20000)
+                page.evaluate("MathJax.startup.promise")
+            page.evaluate(OPEN_ALL)
+            result = axe.run(page, options=OPTIONS).response
+            assert result["passes"] or result["violations"] or result["incomplete"], path
+            audited += 1
+            for v in result["violations"]:
+                targets = [" ".join(n["target"]) for n in v["nodes"][:3]]
+                note = " (alt text missing: set it in the figure cell's metadata)" \
+                    if v["id"] == "image-alt" else ""
+                found.append(f"{path}: {v['id']} ({v['impact']}), {len(v['nodes'])} "
+                             f"element(s), e.g. {targets}: {v['help']}{note}")
+    finally:
+        context.close()
+    return found, external, audited
+
+
+def test_full_edition_has_no_wcag_violations(browser, site_url):  # noqa: F811
+    found, external, audited = audit(browser, site_url, SITE)
+    assert audited >= 20
+    assert external == [], f"requests leaving the machine: {external}"
+    assert found == [], "\n".join(found)
+
+
+def test_student_edition_has_no_wcag_violations(browser, student_site_url):  # noqa: F811
+    found, external, audited = audit(browser, student_site_url, STUDENT)
+    assert audited >= 20
+    assert external == [], f"requests leaving the machine: {external}"
+    assert found == [], "\n".join(found)
+
+
+def test_the_audit_finds_a_planted_violation(browser):  # noqa: F811
+    context = browser.new_context()
+    page = context.new_page()
+    try:
+        page.set_content('<html lang="en"><title>t</title><main><img src="data:,">'
+                         '<p style="color:#bbb;background:#fff">low contrast</p></main></html>')
+        ids = {v["id"] for v in axe_api.Axe().run(page, options=OPTIONS).response["violations"]}
+    finally:
+        context.close()
+    assert {"image-alt", "color-contrast"} <= ids
