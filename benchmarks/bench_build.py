@@ -9,6 +9,9 @@ installing packages is not part of any timing):
 4. ``make test``,
 5. the five slowest notebooks, each executed by itself, next to their times in the clean
    build (from the jupyter-cache records; two notebooks run at a time there),
+6. the weight of the clean build's pages (the three heaviest, by what each page adds: its
+   HTML with its images and players; and with the theme's shared files) and of the whole
+   site, against the budgets of :mod:`bookkit.page_weight`,
 
 then runs the package benchmarks (stacked ensemble vs loop, stiff limit cycle vs plain Radau,
 Lindstedt order 8) and prints their ratio lines. ``--record`` writes the table, with the
@@ -30,6 +33,8 @@ import subprocess
 import sys
 import tempfile
 import time
+
+from bookkit.page_weight import MB, PAGE_BUDGET, SITE_BUDGET, page_weights, site_bytes
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GOALS = {"clean build": 90.0, "rebuild, nothing changed": 15.0,
@@ -68,7 +73,6 @@ def slowest(cache: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
 
 def alone(root: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
     """Each notebook executed by itself (kernel start included), the slowest first."""
-    sys.path.insert(0, str(ROOT))
     from bookkit.execute import toc_notebooks
     from bookkit.notebooks import execute
 
@@ -87,6 +91,22 @@ def edit_code(path: pathlib.Path) -> None:
     src = cell["source"]
     cell["source"] = ("".join(src) if isinstance(src, list) else src) + "\n# edited by bench"
     path.write_text(json.dumps(nb, indent=1) + "\n")
+
+
+def weight_lines(site: pathlib.Path, n: int = 3) -> list[str]:
+    """The heaviest pages and the whole site, in MB, against their budgets."""
+    heaviest = page_weights(site)
+    size = site_bytes(site)
+    lines = [f"Page weight (budget: each page adds <= {PAGE_BUDGET / MB:g} MB, its HTML with "
+             f"its images and players; the whole site <= {SITE_BUDGET / MB:g} MB):", "",
+             "| page | adds (MB) | with the theme's shared files (MB) | within budget |",
+             "| --- | ---: | ---: | --- |"]
+    for w in heaviest[:n]:
+        lines.append(f"| {w.page} | {w.own / MB:.2f} | {w.total / MB:.2f} | "
+                     f"{'yes' if w.own <= PAGE_BUDGET else 'NO'} |")
+    lines.append(f"| whole site ({len(heaviest)} pages) | {size / MB:.1f} | | "
+                 f"{'yes' if size <= SITE_BUDGET else 'NO'} |")
+    return lines
 
 
 def package_benchmarks() -> list[str]:
@@ -115,6 +135,7 @@ def main() -> int:
         t, _ = make("book", clone)
         rows.append(("clean build", t, GOALS["clean build"]))
         notebooks = slowest(clone / "_build" / ".jupyter_cache", n=100)
+        weights = weight_lines(clone / "_build" / "html")
         t, _ = make("book", clone)
         rows.append(("rebuild, nothing changed", t, GOALS["rebuild, nothing changed"]))
         edit_code(clone / TOUCHED)
@@ -144,6 +165,8 @@ def main() -> int:
         over = "" if t <= PER_NOTEBOOK else " (over budget)"
         shared = in_build.get(name)
         lines.append(f"| {name} | {t:.1f}{over} | {'' if shared is None else f'{shared:.1f}'} |")
+    lines.append("")
+    lines.extend(weights)
     lines.append("")
     lines.append("Package benchmarks (ratios measured side by side in one run):")
     lines.append("")
