@@ -1,11 +1,20 @@
 """An axe-core audit of every page of both built editions, in headless Chromium (issue #17).
 
 Each page of the full edition (``_build/html``) and of the student edition
-(``_student/_build/html``) is loaded in one browser context, one after the other, with every
-request to another host blocked and counted (none is allowed), its math typeset and its
-collapsed blocks opened, and audited by axe-core (``axe-playwright-python``, which ships
-axe, so nothing is downloaded) against WCAG 2.0 and 2.1, levels A and AA. The audit must
-find nothing. Images whose alt text is missing are reported as such (``image-alt``): alt
+(``_student/_build/html``, audited in ``test_accessibility_student.py``, so that the two
+audits can run on the two cores at once) is loaded in one browser context, one after the
+other, with every request to another host blocked and counted (none is allowed), its math
+typeset and its collapsed blocks opened, and audited by axe-core (``axe-playwright-python``,
+which ships axe, so nothing is downloaded) against WCAG 2.0 and 2.1, levels A and AA. The
+audit must find nothing.
+
+Colour contrast, by far the costliest rule, is measured on every page except inside the
+code cells' source (``.cell_input``), whose thousands of highlighted tokens take most of
+its time and have the same colours on every page (one Pygments stylesheet): those are
+measured in full on ``CODE_PAGE``, the page with the most code. Every other rule sees every
+element of every page.
+
+Images whose alt text is missing are reported as such (``image-alt``): alt
 texts come from the figure cells' metadata.
 """
 
@@ -15,14 +24,17 @@ import pathlib
 from urllib.parse import urlparse
 
 import pytest
-from builtsite import ROOT, SITE
+from builtsite import SITE
 from test_browser import LOCAL, browser  # noqa: F401 (browser: the fixture, reused)
 
 axe_api = pytest.importorskip("axe_playwright_python.sync_playwright")
 
 TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 OPTIONS = {"runOnly": {"type": "tag", "values": TAGS}, "resultTypes": ["violations"]}
-STUDENT = ROOT / "_student" / "_build" / "html"
+CONTRAST = "color-contrast"
+# the code cells' tokens are measured for contrast on this page only (same stylesheet on all)
+CODE_PAGE = "book/sections/5-3-self-excited-oscillator.html"
+CODE = {"exclude": [[".cell_input"]]}
 # every collapsed block open (solutions, toggles, <details>), so that axe sees its content
 OPEN_ALL = """() => {
   document.querySelectorAll('details').forEach(d => { d.open = true; });
@@ -68,10 +80,13 @@ def audit(chromium, base_url: str, root: pathlib.Path) -> tuple[list[str], list[
                                        "MathJax.startup.promise", timeout=20000)
                 page.evaluate("MathJax.startup.promise")
             page.evaluate(OPEN_ALL)
-            result = axe.run(page, options=OPTIONS).response
-            assert result["passes"] or result["violations"] or result["incomplete"], path
+            others = axe.run(page, options={**OPTIONS, "rules": {CONTRAST: {"enabled": False}}})
+            contrast = axe.run(page, context=None if path == CODE_PAGE else CODE,
+                               options={"runOnly": {"type": "rule", "values": [CONTRAST]},
+                                        "resultTypes": ["violations"]})
+            assert others.response["passes"], f"axe did not run on {path}"
             audited += 1
-            for v in result["violations"]:
+            for v in others.response["violations"] + contrast.response["violations"]:
                 targets = [" ".join(n["target"]) for n in v["nodes"][:3]]
                 note = " (alt text missing: set it in the figure cell's metadata)" \
                     if v["id"] == "image-alt" else ""
@@ -83,14 +98,8 @@ def audit(chromium, base_url: str, root: pathlib.Path) -> tuple[list[str], list[
 
 
 def test_full_edition_has_no_wcag_violations(browser, site_url):  # noqa: F811
+    assert (SITE / CODE_PAGE).exists()
     found, external, audited = audit(browser, site_url, SITE)
-    assert audited >= 20
-    assert external == [], f"requests leaving the machine: {external}"
-    assert found == [], "\n".join(found)
-
-
-def test_student_edition_has_no_wcag_violations(browser, student_site_url):  # noqa: F811
-    found, external, audited = audit(browser, student_site_url, STUDENT)
     assert audited >= 20
     assert external == [], f"requests leaving the machine: {external}"
     assert found == [], "\n".join(found)
