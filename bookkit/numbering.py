@@ -35,6 +35,8 @@ from sphinx.environment import BuildEnvironment
 from sphinx.transforms import SphinxTransform
 from sphinx.util import logging
 from sphinx.writers.html5 import HTML5Translator
+from sphinx.writers.latex import LaTeXTranslator
+from sphinx.writers.text import TextTranslator
 
 __all__ = ["FIGURE_TYPE", "TextbookFigures", "assign_textbook_numbers", "caption_title",
            "restore_counted_numbers", "setup", "textbook_figure", "textbook_number"]
@@ -149,8 +151,11 @@ def setup(app: Sphinx) -> None:
     >>> app = App(); setup(app); sorted(set(app.calls))
     ['add_enumerable_node', 'add_transform', 'connect']
     """
-    app.add_enumerable_node(textbook_figure, FIGURE_TYPE, caption_title,
-                            html=(HTML5Translator.visit_figure, HTML5Translator.depart_figure))
+    app.add_enumerable_node(  # written as a figure by every writer
+        textbook_figure, FIGURE_TYPE, caption_title,
+        html=(HTML5Translator.visit_figure, HTML5Translator.depart_figure),
+        latex=(LaTeXTranslator.visit_figure, LaTeXTranslator.depart_figure),
+        text=(TextTranslator.visit_figure, TextTranslator.depart_figure))
     app.add_transform(TextbookFigures)
     app.connect("config-inited", _default_format, priority=900)  # after Sphinx's defaults
     app.connect("env-get-updated", restore_counted_numbers, priority=100)

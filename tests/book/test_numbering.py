@@ -85,3 +85,21 @@ def test_exercise_titles_show_one_number(pages):
             assert re.findall(r"Exercise\s*[\d.]+", title) == [f"Exercise 5.{n}"], (path, title)
         for title in soup.select(".solution > .admonition-title"):
             assert title.get_text(" ", strip=True) == f"Solution to Exercise 5.{n}", path
+
+
+def test_numbers_come_from_labels_and_unchanged_pages_are_not_rewritten():
+    from types import SimpleNamespace
+
+    from bookkit.numbering import assign_textbook_numbers, restore_counted_numbers
+
+    counted = {"a": {"textbook-figure": {"fig-5-3": (7,)}, "exercise": {"ex-5-2": (1,)},
+                     "figure": {"own-plot": (2,)}}}
+    env = SimpleNamespace(toc_fignumbers=counted)
+    assert restore_counted_numbers(None, env) == []
+    assert assign_textbook_numbers(None, env) == ["a"]
+    assert env.toc_fignumbers["a"] == {"textbook-figure": {"fig-5-3": (5, 3)},
+                                       "exercise": {"ex-5-2": (5, 2)},
+                                       "figure": {"own-plot": (2,)}}
+    restore_counted_numbers(None, env)  # the next build: Sphinx sees its own count again
+    assert env.toc_fignumbers["a"]["textbook-figure"] == {"fig-5-3": (7,)}
+    assert assign_textbook_numbers(None, env) == []
