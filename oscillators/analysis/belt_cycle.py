@@ -126,6 +126,10 @@ def stick_slip_cycle(
         return sw[1] == "stick"
 
     cyc = system.run(C, t_max, rtol=rtol, atol=atol, stop=after_stick, mode="slip-")
+    if cyc.switches and cyc.switches[-1][2] == "stick":  # stuck at B, still stuck at t_max
+        raise NoCycleError(f"the stick phase of the cycle, from B = {cyc.switches[-1][3]:.6g} "
+                           f"to C = {C[0]:.6g} at the belt speed {system.v0:g}, ends after "
+                           f"t_max = {t_max:g}: raise t_max")
     if not cyc.switches or cyc.switches[-1][1] != "stick":
         raise NoCycleError(f"the slip from C = ({C[0]:.6g}, {C[1]:g}) does not return to the "
                            f"sticky segment within t_max = {t_max:g}: no stick-slip cycle")
@@ -141,8 +145,10 @@ def stick_slip_cycle(
     if y0a.ndim != 1:
         raise ValueError("y0 must be one state (x0, v0)")
     tr = system.run(y0a, t_max, rtol=rtol, atol=atol, stop=after_stick)
+    # the first stick is all that is needed (the cycle is joined in closed form from there),
+    # so a stick that outlasts t_max (a slow belt) is not a failure to stick
     first = next((sw for sw in tr.switches if sw[2] == "stick"), None)
-    if first is None or tr.switches[-1][1] != "stick":
+    if first is None:
         raise NoCycleError(f"the motion from y0 = {tuple(map(float, y0a))} does not stick "
                            f"within t_max = {t_max:g}")
     t_s, x_s = first[0], first[3]

@@ -80,3 +80,17 @@ def test_friction_law_that_raises_is_named() -> None:
         osc.stick_slip(r=lambda v: 1 / 0)
     with pytest.raises(ValueError, match="friction law m_r raised"):
         osc.froude_pendulum(m_r=lambda v: 1 / 0)
+
+
+def test_stick_slip_cycle_of_a_slow_belt_whose_transient_sticks_long() -> None:
+    # the transient sticks at t = 3.5 and rides with the belt for 2.6e4 > t_max = 1e4: it
+    # sticks, so the cycle is found (it used to say "does not stick within t_max")
+    cyc = osc.stick_slip_cycle(osc.stick_slip(v0=1e-5))
+    assert cyc.first_stick_time < 10.0
+    assert cyc.reached_time > 1e4
+    assert cyc.period == pytest.approx(cyc.slip_time + (cyc.C[0] - cyc.B[0]) / 1e-5, rel=1e-9)
+
+
+def test_stick_slip_cycle_whose_own_stick_outlasts_t_max_says_so() -> None:
+    with pytest.raises(osc.NoCycleError, match="stick phase of the cycle.*ends after t_max = 5"):
+        osc.stick_slip_cycle(osc.stick_slip(v0=1e-5), t_max=5.0)
