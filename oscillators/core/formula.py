@@ -4,8 +4,9 @@ This module holds the entry points: :func:`parse` reads text under a :class:`Gra
 :func:`to_expression` turns text, a SymPy expression or a number into an expression in
 canonical symbols, and :func:`check_symbols` checks the symbols of an expression by name.
 The grammar itself (:class:`Grammar`, :class:`FormulaError`, :func:`exact_number`,
-:func:`finite`, all importable from here too) is defined in :mod:`oscillators.core.grammar`
-and the node-by-node building in :mod:`oscillators.core.syntax`.
+:func:`finite`, all importable from here too) is defined in :mod:`oscillators.core.grammar`,
+the node-by-node building in :mod:`oscillators.core.syntax`, and what is wrong with text
+Python cannot parse at all is said by :mod:`oscillators.core.syntax_errors`.
 
 Students type answers into the checkers, explorers take damping laws as text, the
 analyses (``averaging("(1 - x^2)*v")``, ``lienard_conditions("mu*(x^2 - 1)", "x")``) accept
@@ -44,6 +45,7 @@ import sympy as sp
 
 from oscillators.core.grammar import FormulaError, Grammar, exact_number, finite
 from oscillators.core.syntax import ExpressionBuilder
+from oscillators.core.syntax_errors import describe
 
 __all__ = [
     "FormulaError", "Grammar", "check_symbols", "exact_number", "finite", "parse", "to_expression",
@@ -94,9 +96,7 @@ def parse(text: str, grammar: Grammar, *, sequence: bool = False) -> Any:
     try:
         tree = ast.parse(source, mode="eval")
     except (SyntaxError, ValueError, RecursionError, MemoryError):
-        raise FormulaError(
-            "this is not a formula (write products with * and powers with **)"
-        ) from None
+        raise FormulaError(describe(text)) from None
     body = tree.body
     builder = ExpressionBuilder(grammar)
     if isinstance(body, (ast.Tuple, ast.List)):

@@ -40,13 +40,21 @@ def _stable_amplitudes(f: str, count: int) -> list[float]:
     return [c.amplitude for c in _cycles(f, count) if c.stable][:count]
 
 
+#: How a_η is found: the hint of the questions that ask for it (an a_η question is about
+#: the formula, not its zeros).
 _AVG_HINT = ("Average over one period with x = a cos τ, ẋ = −a sin τ: "
-             "a_η = −(1/2π)∫ f(a cos τ, −a sin τ) sin τ dτ, and look for its zeros where it "
-             "changes sign from positive to negative.")
+             "a_η = −(1/2π)∫ f(a cos τ, −a sin τ) sin τ dτ.")
+
+#: Where the limit cycles are: the hint of the questions that ask for amplitudes.
+_ZEROS_HINT = ("A limit cycle's amplitude is a zero of a_η; it is stable where a_η changes "
+               "sign from positive to negative. " + _AVG_HINT)
 
 
-def _a_eta_check(answer: Any, f: str, hint: str) -> CheckResult:
-    result = _averaged(text_param("f", f))
+def _a_eta_check(answer: Any, f: str, hint: str, default: str) -> CheckResult:
+    """Judge an a_η formula; the exercise's own ``hint`` only for its ``default`` f."""
+    f = text_param("f", f)
+    hint = hint + " " + _AVG_HINT if f == default else _AVG_HINT
+    result = _averaged(f)
     names = {"a": A}
     if result.closed_form:
         reference: Any = canonical(sp.sympify(result.a_eta)).xreplace({result.symbol: A})
@@ -71,7 +79,7 @@ def exercise_5_8_a_eta(answer: Any, f: str = "sin(v)") -> CheckResult:
     """
     hint = ("Use the Jacobi–Anger expansion of sin(a sin τ); only one Bessel function "
             "survives the average with sin τ.")
-    return _a_eta_check(answer, f, hint)
+    return _a_eta_check(answer, f, hint, "sin(v)")
 
 
 def exercise_5_8_cycle_amplitudes(answer: Any, f: str = "sin(v)", count: int = 2, *,
@@ -133,8 +141,9 @@ def exercise_5_9_a_eta(answer: Any, f: str = "(1 - v**2/3)*v") -> CheckResult:
     >>> exercise_5_9_a_eta("a*(4 - a**2)/8").correct
     True
     """
-    hint = "Only the averages of sin²τ and sin⁴τ over a period are needed. " + _AVG_HINT
-    return _a_eta_check(answer, f, hint)
+    hint = ("With ẋ = −a sin τ, f(x, ẋ) sin τ has a term in sin²τ and one in sin⁴τ: only "
+            "their averages over a period are needed.")
+    return _a_eta_check(answer, f, hint, "(1 - v**2/3)*v")
 
 
 def exercise_5_9_amplitude(answer: Any, f: str = "(1 - v**2/3)*v", *,
@@ -149,7 +158,7 @@ def exercise_5_9_amplitude(answer: Any, f: str = "(1 - v**2/3)*v", *,
     (True, False)
     """
     return _amplitude_check(answer, f, rtol, "Find the positive zero of the averaged "
-                            "amplitude equation. " + _AVG_HINT)
+                            "amplitude equation. " + _ZEROS_HINT)
 
 
 def exercise_5_10_a_eta(answer: Any, f: str = "(1 - abs(x))*v") -> CheckResult:
@@ -161,8 +170,8 @@ def exercise_5_10_a_eta(answer: Any, f: str = "(1 - abs(x))*v") -> CheckResult:
     True
     """
     hint = ("Split the period where cos τ changes sign; the average of |cos τ| sin²τ over a "
-            "period has a simple closed form. " + _AVG_HINT)
-    return _a_eta_check(answer, f, hint)
+            "period has a simple closed form.")
+    return _a_eta_check(answer, f, hint, "(1 - abs(x))*v")
 
 
 def exercise_5_10_amplitude(answer: Any, f: str = "(1 - abs(x))*v", *,
@@ -175,7 +184,7 @@ def exercise_5_10_amplitude(answer: Any, f: str = "(1 - abs(x))*v", *,
     True
     """
     return _amplitude_check(answer, f, rtol, "Find the positive zero of the averaged "
-                            "amplitude equation. " + _AVG_HINT)
+                            "amplitude equation. " + _ZEROS_HINT)
 
 
 def exercise_5_10_period(answer: Any, f: str = "(1 - abs(x))*v", mu: float = 0.1, *,
@@ -213,8 +222,8 @@ def exercise_5_11_a_eta(answer: Any, f: str = "(1 - x**4)*v") -> CheckResult:
     >>> exercise_5_11_a_eta("a/16*(8 - a**4)").correct
     True
     """
-    hint = "You need the average of cos⁴τ sin²τ over a period. " + _AVG_HINT
-    return _a_eta_check(answer, f, hint)
+    hint = "You need the average of cos⁴τ sin²τ over a period."
+    return _a_eta_check(answer, f, hint, "(1 - x**4)*v")
 
 
 def exercise_5_11_amplitude(answer: Any, f: str = "(1 - x**4)*v", *,
@@ -227,4 +236,4 @@ def exercise_5_11_amplitude(answer: Any, f: str = "(1 - x**4)*v", *,
     True
     """
     return _amplitude_check(answer, f, rtol, "Find the positive zero of the averaged "
-                            "amplitude equation. " + _AVG_HINT)
+                            "amplitude equation. " + _ZEROS_HINT)
