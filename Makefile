@@ -43,8 +43,10 @@ clean-notebooks: $(STAMP)
 record-notebooks: $(STAMP)
 	$(PY) -m bookkit.notebooks --execute $(or $(NB),book)
 
+# JupyterLab with jupyterlab-myst (MyST directives render as in the book), pinned in
+# requirements-lab.txt, which the CI venv does not install
 lab: $(STAMP)
-	$(PY) -m pip install --quiet jupyterlab
+	$(PY) -m pip install --quiet -r requirements-lab.txt
 	$(VENV)/bin/jupyter lab book/
 
 # one table: clean build, rebuilds, make test, slowest notebooks, package ratios
