@@ -92,5 +92,5 @@ def test_stick_slip_cycle_of_a_slow_belt_whose_transient_sticks_long() -> None:
 
 
 def test_stick_slip_cycle_whose_own_stick_outlasts_t_max_says_so() -> None:
-    with pytest.raises(osc.NoCycleError, match="stick phase of the cycle.*ends after t_max = 5"):
+    with pytest.raises(osc.NoCycleError, match=r"stick phase of the cycle.*ends after t_max = 5"):
         osc.stick_slip_cycle(osc.stick_slip(v0=1e-5), t_max=5.0)
