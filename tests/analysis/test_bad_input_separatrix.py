@@ -69,6 +69,7 @@ def test_softening_duffing_period_just_below_the_hump_is_finite() -> None:
 @given(st.floats(2.0, 2.4494))
 @example(2.449)
 @example(2.4494)
+@example(2.0)
 def test_softening_duffing_turning_points_lie_inside_the_hump(a: float) -> None:
     s = osc.duffing(-1 / 6)
     x_m, x_M = osc.turning_points(s, float(s.potential(a)))
@@ -124,6 +125,8 @@ def test_pendulum_without_warning_meets_the_accuracy(f: float) -> None:
 @given(st.floats(2.5e-8, 1e-2))
 @example(2.5e-7)
 @example(1e-5)
+@example(2.5e-8)
+@example(1e-2)
 def test_pendulum_error_never_exceeds_the_silent_threshold(f: float) -> None:
     """Either a PeriodAccuracyWarning (or a ValueError) or an error below ACCURACY_RTOL."""
     a = math.pi * (1 - f)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.special import ellipk
 
@@ -30,6 +30,10 @@ def simulated_period(system: osc.System, y0, t_end: float) -> float:
 
 @FAST
 @given(eps=st.floats(-0.95, 5.0), a=st.floats(0.01, 3.0))
+@example(eps=-0.95, a=0.01)
+@example(eps=-0.95, a=3.0)
+@example(eps=5.0, a=0.01)
+@example(eps=5.0, a=3.0)
 def test_duffing_period_matches_elliptic(eps: float, a: float) -> None:
     if eps * a * a <= -0.95:
         a = math.sqrt(0.9 / -eps)
@@ -46,6 +50,8 @@ def test_duffing_period_grid(eps: float, a: float) -> None:
 
 @FAST
 @given(theta0=st.floats(1e-3, 3.1))
+@example(theta0=1e-3)
+@example(theta0=3.1)
 def test_pendulum_period_matches_elliptic(theta0: float) -> None:
     t = osc.period(osc.pendulum(), amplitude=theta0)
     assert t == pytest.approx(4 * ellipk(math.sin(theta0 / 2) ** 2), rel=1e-10)

@@ -58,6 +58,11 @@ def test_duffing_constants_textbook_eq_5_13() -> None:
 @example(eps=3.0, a=2.0, t=50.0)
 @example(eps=-0.95, a=0.99, t=50.0)
 @example(eps=0.0, a=0.0, t=0.0)
+@example(eps=-0.95, a=0.0, t=0.0)
+@example(eps=3.0, a=0.0, t=50.0)
+@example(eps=-0.95, a=2.0, t=50.0)
+@example(eps=0.0, a=2.0, t=50.0)
+@example(eps=3.0, a=2.0, t=0.0)
 def test_duffing_exact_conserves_energy(eps: float, a: float, t: float) -> None:
     if eps * a * a <= -0.95:
         return
@@ -72,6 +77,10 @@ def test_duffing_exact_conserves_energy(eps: float, a: float, t: float) -> None:
 
 @FAST
 @given(u=st.floats(-20.0, 20.0), m=st.floats(-30.0, 0.99))
+@example(u=-20.0, m=-30.0)
+@example(u=20.0, m=0.99)
+@example(u=-20.0, m=0.99)
+@example(u=20.0, m=-30.0)
 def test_elliptic_functions_against_mpmath(u: float, m: float) -> None:
     cn, sn, dn = osc.analysis.cn_sn_dn(u, m)
     for name, ours in (("cn", cn), ("sn", sn), ("dn", dn)):

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import oscillators as osc
@@ -16,6 +16,8 @@ FAST = settings(max_examples=25, deadline=None)
 
 @FAST
 @given(delta=st.floats(0.01, 0.99))
+@example(delta=0.01)
+@example(delta=0.99)
 def test_damped_pendulum_underdamped(delta: float) -> None:
     pts = osc.fixed_points(osc.damped_pendulum(delta), (-7.0, 7.0))
     np.testing.assert_allclose([p.x for p in pts], np.pi * np.arange(-2, 3), atol=1e-12)
@@ -30,6 +32,8 @@ def test_damped_pendulum_underdamped(delta: float) -> None:
 
 @FAST
 @given(delta=st.floats(1.01, 20.0))
+@example(delta=1.01)
+@example(delta=20.0)
 def test_damped_pendulum_overdamped_and_saddle_eigenvalues(delta: float) -> None:
     pts = osc.fixed_points(osc.damped_pendulum(delta), (-1.0, 4.0))
     assert [p.kind for p in pts] == ["stable node", "saddle"]

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.special import ellipj, ellipk
 
@@ -19,6 +19,10 @@ def exact_omega(eps, a):
 
 @given(st.floats(0.01, 1.0), st.floats(0.2, 1.5))
 @settings(max_examples=20, deadline=None)
+@example(0.01, 0.2)
+@example(0.01, 1.5)
+@example(1.0, 0.2)
+@example(1.0, 1.5)
 def test_first_order_frequency_error_is_the_textbook_omega_minus_the_exact(eps, a):
     g = duffing_error_growth(eps, a, order=1, t_end=10.0, n_points=200)
     omega, _, _ = exact_omega(eps, a)

@@ -33,6 +33,8 @@ def test_vdp_period_series_only_warns_where_it_is_inaccurate():
 @given(st.floats(min_value=0.0, max_value=SMALL_MU_LIMIT), st.integers(0, 2))
 @example(0.0, 2)
 @example(SMALL_MU_LIMIT, 2)
+@example(0.0, 0)
+@example(SMALL_MU_LIMIT, 0)
 def test_vdp_period_series_is_positive_and_at_least_2pi_over_its_range(mu, order):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AsymptoticRangeWarning)

@@ -3,7 +3,7 @@
 import mpmath
 import pytest
 import sympy
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import oscillators as osc
@@ -20,6 +20,10 @@ def test_cos_cube_identity_of_the_textbook():
 
 @given(st.integers(min_value=0, max_value=9), st.floats(min_value=-3, max_value=3))
 @settings(max_examples=25, deadline=None)
+@example(0, -3.0)
+@example(0, 3.0)
+@example(9, -3.0)
+@example(9, 3.0)
 def test_cos_power_equals_the_power_numerically(n, value):
     tau = sympy.Symbol("tau")
     expr = osc.asymptotics.cos_power(n, tau)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
@@ -159,6 +159,11 @@ def test_order_8_and_12_run_and_stay_exact():
     coeffs=st.lists(st.integers(-3, 3), min_size=2, max_size=4),
     order=st.integers(1, 4),
 )
+@example(coeffs=[-3, -3], order=1)
+@example(coeffs=[3, 3, 3, 3], order=4)
+@example(coeffs=[0, 0], order=1)
+@example(coeffs=[-3, 3, -3, 3], order=4)
+@example(coeffs=[3, -3], order=4)
 def test_property_initial_condition_and_rational_output(coeffs, order):
     g = sum(c * X ** (p + 2) for p, c in enumerate(coeffs))
     res = lindstedt(g, order)

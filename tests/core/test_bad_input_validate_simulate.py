@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -64,6 +66,7 @@ def test_time_span_accepts_the_admissible_range(span: float) -> None:
 
 @given(st.floats(min_value=1e4, exclude_min=True, allow_infinity=False))
 @example(1e300)
+@example(math.nextafter(1e4, math.inf))
 def test_time_span_refuses_longer(span: float) -> None:
     with pytest.raises(ValueError, match="t_end - t_start"):
         val.time_span(0.0, span)

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
@@ -64,6 +64,12 @@ def test_same_steps_and_crossing_as_solve_ivp(method, direction):
 @settings(max_examples=25, deadline=None)
 @given(amplitude=st.floats(0.1, 10.0), phase=st.floats(0.0, 2 * math.pi),
        level=st.floats(-0.9, 0.9))
+@example(amplitude=0.1, phase=0.0, level=-0.9)
+@example(amplitude=10.0, phase=2 * math.pi, level=0.9)
+@example(amplitude=0.1, phase=2 * math.pi, level=0.9)
+@example(amplitude=10.0, phase=0.0, level=-0.9)
+@example(amplitude=10.0, phase=0.0, level=0.9)
+@example(amplitude=0.1, phase=2 * math.pi, level=-0.9)
 def test_first_crossing_of_any_level_matches_the_exact_solution(amplitude, phase, level):
     # x = A cos(t + phi); the first t > 0 with x = level A and x decreasing
     y0 = np.array([amplitude * math.cos(phase), -amplitude * math.sin(phase)])

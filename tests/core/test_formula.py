@@ -5,7 +5,7 @@ from fractions import Fraction
 
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from oscillators.core import check_symbols, finite
@@ -42,6 +42,9 @@ def test_reads_exactly(text, expected):
 @settings(max_examples=60, deadline=None)
 @given(st.lists(st.fractions(min_value=-50, max_value=50, max_denominator=40), min_size=1,
                 max_size=7))
+@example([Fraction(-50)])
+@example([Fraction(50)] * 7)
+@example([Fraction(-50), Fraction(1, 40)] * 3 + [Fraction(-1, 39)])
 def test_sympy_printed_polynomials_read_back_to_themselves(coefficients):
     expr = sum(sp.Rational(c.numerator, c.denominator) * x**k
                for k, c in enumerate(coefficients))

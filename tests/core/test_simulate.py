@@ -65,6 +65,10 @@ def test_energy_conserved_along_trajectories(a: float, eps: float) -> None:
 
 @settings(max_examples=15, deadline=None)
 @given(a=st.floats(0.2, 2.5), v0=st.floats(-1.0, 1.0))
+@example(a=0.2, v0=-1.0)
+@example(a=2.5, v0=1.0)
+@example(a=0.2, v0=1.0)
+@example(a=2.5, v0=-1.0)
 def test_odd_system_symmetry(a: float, v0: float) -> None:
     s = osc.van_der_pol(0.5)
     ens = osc.simulate(s, [(a, v0), (-a, -v0)], 10.0, n_points=101)

@@ -29,6 +29,9 @@ def test_coulomb_turning_points_unchanged_for_the_book() -> None:
 @given(st.floats(min_value=-100.0, max_value=100.0), st.floats(min_value=0.01, max_value=10.0))
 @example(100.0, 0.01)
 @example(-3.5, 0.5)
+@example(-100.0, 0.01)
+@example(100.0, 10.0)
+@example(-100.0, 10.0)
 def test_coulomb_turning_points_count(x0: float, c0: float) -> None:
     seq = osc.coulomb_turning_points(x0, c0)
     assert abs(seq.rest_position) <= c0 * (1 + 1e-9)

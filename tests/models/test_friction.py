@@ -21,6 +21,10 @@ from oscillators.models.friction.hybrid import within_edge
 # -- Coulomb friction --------------------------------------------------------------------------
 @given(st.floats(-20, 20), st.floats(0.05, 2.0))
 @settings(max_examples=60, deadline=None)
+@example(-20.0, 0.05)
+@example(20.0, 2.0)
+@example(-20.0, 2.0)
+@example(20.0, 0.05)
 def test_coulomb_sequence_exact_properties(x0, c0):
     seq = ns.coulomb_turning_points(x0, c0, k=2.0)
     x = seq.turning_points
@@ -43,6 +47,10 @@ def test_coulomb_sequence_exact_properties(x0, c0):
 @example(x0=8.0, c0=0.1)
 @example(x0=-8.0, c0=1.0)
 @example(x0=0.41, c0=0.1)
+@example(x0=-8.0, c0=0.1)
+@example(x0=8.0, c0=1.0)
+@example(x0=math.nextafter(0.4, 1), c0=1.0)
+@example(x0=-math.nextafter(0.4, 1), c0=0.1)
 def test_coulomb_simulation_matches_sequence(x0, c0):
     seq = ns.coulomb_turning_points(x0, c0)
     tr = ns.coulomb(c0).integrate((x0, 0.0), np.pi * (seq.half_vibrations + 1))
@@ -139,6 +147,10 @@ def test_braking_zone_simulation_matches_sequence():
 @example(x0=12.0, k=0.5, f=0.1, w=0.2)
 @example(x0=-12.0, k=4.0, f=3.0, w=2.0)
 @example(x0=0.0, k=0.5, f=0.1, w=0.2)
+@example(x0=-12.0, k=0.5, f=0.1, w=0.2)
+@example(x0=12.0, k=4.0, f=3.0, w=2.0)
+@example(x0=12.0, k=0.5, f=3.0, w=2.0)
+@example(x0=-12.0, k=4.0, f=0.1, w=0.2)
 def test_braking_zone_counting_rule(x0, k, f, w):
     seq = ns.braking_zone_turning_points(x0, k=k, f=f, half_width=w)
     assert ns.braking_zone_half_vibrations(x0, k=k, f=f, half_width=w) == seq.half_vibrations
@@ -210,6 +222,12 @@ def test_turbulent_linear_spring_against_simulation_and_lambert_w(x0, alpha):
 
 @given(st.floats(-50, 50).filter(lambda x: abs(x) > 1e-3), st.floats(0.05, 20))
 @settings(max_examples=50, deadline=None)
+@example(-50.0, 0.05)
+@example(50.0, 20.0)
+@example(-50.0, 20.0)
+@example(50.0, 0.05)
+@example(math.nextafter(1e-3, 1), 0.05)
+@example(-math.nextafter(1e-3, 1), 20.0)
 def test_turbulent_amplitudes_after_release_below_one_over_alpha(x0, alpha):
     seq = ns.turbulent_turning_points(x0, alpha, n=4)
     # strictly below 1/alpha; equal in floating point once alpha |x0| > ~37

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import oscillators as osc
@@ -78,6 +78,10 @@ CONSERVATIVE = [
 @pytest.mark.parametrize("system", CONSERVATIVE, ids=lambda s: s.name)
 @FAST
 @given(x=coord, v=coord)
+@example(x=-2.0, v=-2.0)
+@example(x=2.0, v=2.0)
+@example(x=-2.0, v=2.0)
+@example(x=2.0, v=-2.0)
 def test_energy_is_a_first_integral(system: osc.System, x: float, v: float) -> None:
     # dE/dt = E_x * v + E_v * accel must vanish (finite-difference gradient of E)
     h = 1e-6
@@ -90,6 +94,10 @@ def test_energy_is_a_first_integral(system: osc.System, x: float, v: float) -> N
 
 @FAST
 @given(x=coord, v=coord, mu=st.floats(0.0, 5.0))
+@example(x=-2.0, v=-2.0, mu=0.0)
+@example(x=2.0, v=2.0, mu=5.0)
+@example(x=-2.0, v=2.0, mu=5.0)
+@example(x=2.0, v=-2.0, mu=0.0)
 def test_van_der_pol_energy_balance(x: float, v: float, mu: float) -> None:
     # textbook Eq. (5.22): d/dt (x'^2 + x^2)/2 = mu (1 - x^2) x'^2
     s = osc.van_der_pol(mu)
@@ -99,6 +107,10 @@ def test_van_der_pol_energy_balance(x: float, v: float, mu: float) -> None:
 
 @FAST
 @given(x=coord, v=coord, delta=st.floats(0.0, 3.0))
+@example(x=-2.0, v=-2.0, delta=0.0)
+@example(x=2.0, v=2.0, delta=3.0)
+@example(x=-2.0, v=2.0, delta=3.0)
+@example(x=2.0, v=-2.0, delta=0.0)
 def test_damped_pendulum_dissipation(x: float, v: float, delta: float) -> None:
     s = osc.damped_pendulum(delta)
     rate = np.sin(x) * v + v * s.accel(x, v)
@@ -120,6 +132,10 @@ ODD = [
 @pytest.mark.parametrize("system", ODD, ids=lambda s: s.name)
 @FAST
 @given(x=coord, v=coord)
+@example(x=-2.0, v=-2.0)
+@example(x=2.0, v=2.0)
+@example(x=-2.0, v=2.0)
+@example(x=2.0, v=-2.0)
 def test_odd_systems_are_symmetric(system: osc.System, x: float, v: float) -> None:
     assert system.accel(-x, -v) == pytest.approx(-system.accel(x, v), abs=1e-14)
 
