@@ -114,8 +114,7 @@ def stick_slip_cycle(
         raise ValueError("system must come from stick_slip() or froude_pendulum(), got "
                          f"{type(system).__name__}")
     t_max = val.positive("t_max", t_max)
-    rtol = val.in_range("rtol", rtol, 1e-13, 1e-3)
-    atol = val.positive("atol", atol)
+    rtol, atol = val.tolerances(rtol, atol)
     n_points = val.integer("n_points", n_points, 2)
     C = system.detachment_point
     if C is None:

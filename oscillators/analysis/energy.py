@@ -147,7 +147,7 @@ def turning_points(system: System, energy: float, around: float = 0.0) -> tuple[
     (-1.0718, 1.0)
     """
     require_conservative(system)
-    energy, around = val.finite("energy", energy), val.finite("around", around)
+    energy, around = val.finite("energy", energy), val.magnitude("around", around)
     mass, pot = energy_form(system)
     u = scalar_function(pot)
     if not u(around) < energy:
@@ -254,9 +254,7 @@ def phase_curve(
         x[0], x[-1] = x_m, x_M
         closed = True
     else:
-        lo, hi = (val.finite("xlim", b) for b in xlim)
-        if not hi > lo:
-            raise ValueError(f"xlim must be increasing, got {xlim!r}")
+        lo, hi = val.interval("xlim", xlim)
         x, closed = np.linspace(lo, hi, n), False
     gap = energy - np.asarray(pot(x), float)
     if closed:
@@ -313,9 +311,7 @@ def critical_points(
     >>> [(round(p.x, 6), p.kind) for p in critical_points(osc.rotating_hoop(2.0), (-3, 3))]
     [(-1.318116, 'centre'), (0.0, 'saddle'), (1.318116, 'centre')]
     """
-    lo, hi = (val.finite("xlim", b) for b in xlim)
-    if not hi > lo:
-        raise ValueError(f"xlim must be increasing, got {xlim!r}")
+    lo, hi = val.interval("xlim", xlim)
     n = val.integer("n", n, low=3)
     mass, pot = energy_form(system)
     du = lambda x: _dudx(system, mass, x)  # noqa: E731
@@ -355,7 +351,7 @@ def separatrix_energy(system: System, around: float = 0.0) -> float:
     inf
     """
     require_conservative(system)
-    around = val.finite("around", around)
+    around = val.magnitude("around", around)
     u = scalar_function(energy_form(system)[1])
     tops = []
     for sign in (-1, 1):

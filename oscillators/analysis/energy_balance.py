@@ -277,5 +277,8 @@ def trapping_region(
     outer = val.magnitude("outer", outer)
     if not outer > inner:
         raise ValueError(f"outer must be > inner = {inner:g}, got {outer!r}")
+    center = val.magnitude("center", center)
+    if not inner > center:
+        raise ValueError(f"inner must be > center = {center:g}, got {inner!r}")
     return TrappingRegion(inner=energy_per_turn(system, inner, center=center, rtol=rtol),
                           outer=energy_per_turn(system, outer, center=center, rtol=rtol))

@@ -141,7 +141,7 @@ def duffing_exact(eps: float, a: float) -> DuffingSolution:
     (1.5, 0.166666666667, 5.366659)
     """
     eps = val.finite("eps", eps)
-    a = val.nonnegative("a", a)
+    a = val.nonnegative("a", val.magnitude("a", a))
     q = eps * a * a
     if q <= -1.0:
         raise ValueError(

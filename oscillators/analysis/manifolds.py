@@ -165,8 +165,9 @@ def separatrices(
     True
     """
     val.system("system", system, smooth=True)
-    x = val.finite("x", x)
-    t_end, offset = val.positive("t_end", t_end), val.positive("offset", offset)
+    x = val.magnitude("x", x)
+    t_end = val.positive("t_end", t_end)
+    offset = val.in_range("offset", offset, 0.0, 0.1, low_open=True)  # a small step off the saddle
     val.time_span(0.0, t_end)  # the bounded-work rule of simulate, checked up front
     n_points = val.integer("n_points", n_points, low=2)
     acc = float(system.accel(np.asarray(x), np.asarray(0.0)))

@@ -172,7 +172,7 @@ def period(
     6.312
     """
     require_conservative(system)
-    centre = val.finite("centre", centre)
+    centre = val.magnitude("centre", centre)
     given = [
         k for k, g in (("amplitude", amplitude), ("energy", energy), ("x0", x0)) if g is not None
     ]
@@ -185,12 +185,12 @@ def period(
         release = None
     else:
         if amplitude is not None:
-            amplitude = val.nonnegative("amplitude", amplitude)
+            amplitude = val.nonnegative("amplitude", val.magnitude("amplitude", amplitude))
             if amplitude == 0:
                 return _small_period(system, mass, centre)
             release = centre + amplitude
         else:
-            release = val.finite("x0", x0)
+            release = val.magnitude("x0", x0)
             if release == centre:
                 return _small_period(system, mass, centre)
         x_m, x_M = _release_orbit(system, u, release, centre, given[0])

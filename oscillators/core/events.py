@@ -71,7 +71,7 @@ def section(value: float = 0.0, direction: float = 1.0, *, on: str = "x") -> Eve
     'section x=0.5'
     """
     value = val.finite("value", value)
-    if direction not in (-1, 0, 1):
+    if isinstance(direction, bool) or direction not in (-1, 0, 1):
         raise ValueError(f"direction must be -1, 0 or 1, got {direction!r}")
     if on == "x":
         return Event(name=f"section x={value:g}", fn=lambda t, x, v: x - value,
@@ -134,6 +134,9 @@ def as_events(events: Any) -> list[Event]:
         return []
     if isinstance(events, (str, Event)) or callable(events):
         events = [events]
+    if not isinstance(events, (list, tuple)):
+        raise ValueError(f"events must be a name, an Event, a callable fn(t, x, v) or a list "
+                         f"of them, got {events!r}")
     out = [_as_event(e) for e in events]
     names = [e.name for e in out]
     if len(set(names)) != len(names):

@@ -37,9 +37,9 @@ BLOWUP = 1e100  # a state beyond this magnitude stops the integration (success=F
 
 def _times(t_start: float, t_end: float, t_eval: Any, n_points: int | None) -> Array | None:
     if t_eval is not None:
-        t_eval = np.asarray(t_eval, dtype=float)
-        if t_eval.ndim != 1 or not np.all(np.isfinite(t_eval)):
-            raise ValueError("t_eval must be a 1-D array of finite times")
+        t_eval = val.real_array("t_eval", t_eval)
+        if t_eval.ndim != 1 or t_eval.size == 0 or not np.all(np.isfinite(t_eval)):
+            raise ValueError("t_eval must be a non-empty 1-D array of finite times")
         if np.any(np.diff(t_eval) <= 0) or t_eval[0] < t_start or t_eval[-1] > t_end:
             raise ValueError(
                 f"t_eval must increase strictly within [t_start, t_end] = [{t_start}, {t_end}]"
@@ -144,17 +144,14 @@ def _dense(sol: Any, n: int, single: bool) -> Callable[[Any], Array] | None:
     return state_at
 
 
-#: Admissible relative tolerances (below 1e-13 the solver cannot deliver them, above 1e-3
-#: the result is meaningless) and the largest absolute tolerance.
-RTOL_RANGE = (1e-13, 1e-3)
-ATOL_MAX = 1e-3
+#: Admissible tolerances: the one rule of :func:`oscillators.core.validate.tolerances`.
+RTOL_RANGE, ATOL_MAX = val.RTOL_RANGE, val.ATOL_MAX
 
 
 def _require_args(system: Any, t_start: float, t_end: float, rtol: float, atol: float) -> None:
     val.system("system", system)
     val.time_span(t_start, t_end)
-    val.in_range("rtol", rtol, RTOL_RANGE[0], RTOL_RANGE[1])
-    val.in_range("atol", atol, 0.0, ATOL_MAX, low_open=True)
+    val.tolerances(rtol, atol)
 
 
 def simulate(
@@ -231,6 +228,13 @@ def simulate(
     y0 = val.state("y0", y0)
     times = _times(t_start, t_end, t_eval, n_points)
     evs = as_events(events)
+    first = y0.reshape(-1, 2)[0]
+    for ev in evs:  # a caller's event function that raises is named before integrating
+        val.probe(f"events ({ev.name})", ev.fn, t_start, float(first[0]), float(first[1]))
+    if not isinstance(dense, (bool, np.bool_)):
+        raise ValueError(f"dense must be True or False, got {dense!r}")
+    if method is not None and not isinstance(method, str):
+        raise ValueError(f"method must be None or the name of a solve_ivp method, got {method!r}")
     if not system.smooth:
         return _nonsmooth(system, y0, t_end, times, evs, rtol, atol, dense, t_start, max_step)
     single = y0.ndim == 1
@@ -263,6 +267,9 @@ def _trajectory(
     system: System, sol: Any, evs: list[Event], n: int, single: bool, method: str
 ) -> Trajectory:
     success, message = bool(sol.success), str(sol.message)
+    if not np.size(sol.t):  # not even the start was kept: nothing to return
+        raise ValueError(f"the integration failed at its first step ({message}): the "
+                         "system or y0 is outside the range it can be integrated in")
     if sol.t_events is not None and len(sol.t_events[-1]):
         success = False
         message = f"the solution grew beyond {BLOWUP:g} at t = {sol.t_events[-1][0]:.6g}"

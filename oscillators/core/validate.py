@@ -213,7 +213,7 @@ def state(name: str, value: Sequence[float] | np.ndarray) -> np.ndarray:
 
     A single point ``(x0, v0)`` gives shape (2,); many points give shape (n, 2).
     """
-    arr = np.asarray(value, dtype=float)
+    arr = real_array(name, value)
     if arr.ndim == 1 and arr.shape == (2,):
         pass
     elif arr.ndim == 2 and arr.shape[1] == 2 and arr.shape[0] >= 1:
@@ -246,3 +246,72 @@ def system(name: str, value: object, *, smooth: bool = False) -> System:
         raise ValueError(f"{name} must be a smooth oscillators System, got the non-smooth "
                          f"{value.name!r} (friction systems have their own integrate)")
     return value
+
+
+def interval(name: str, value: object) -> tuple[float, float]:
+    """Return ``value`` as a finite pair ``(low, high)`` with ``low < high``, or raise.
+
+    Examples
+    --------
+    >>> interval("xlim", (-1, 2))
+    (-1.0, 2.0)
+    >>> interval("xlim", 3.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: xlim must be a pair (low, high) of finite numbers with low < high, got 3.0
+    """
+    arr = real_array(name, value) if value is not None else np.zeros(0)
+    if arr.shape != (2,) or not np.all(np.isfinite(arr)) or not arr[0] < arr[1]:
+        raise ValueError(f"{name} must be a pair (low, high) of finite numbers with low < high, "
+                         f"got {value!r}")
+    return float(arr[0]), float(arr[1])
+
+
+#: Admissible relative tolerances of an integration (below 1e-13 the solver cannot deliver
+#: them, above 1e-3 the result is meaningless) and the largest absolute tolerance.
+RTOL_RANGE = (1e-13, 1e-3)
+ATOL_MAX = 1e-3
+
+
+def tolerances(rtol: float, atol: float) -> tuple[float, float]:
+    """Return ``(rtol, atol)`` as floats, or raise unless both lie in their ranges.
+
+    Examples
+    --------
+    >>> tolerances(1e-9, 1e-11)
+    (1e-09, 1e-11)
+    >>> tolerances(1e-9, 1e300)
+    Traceback (most recent call last):
+    ...
+    ValueError: atol must lie in (0.0, 0.001], got 1e+300
+    """
+    return (in_range("rtol", rtol, RTOL_RANGE[0], RTOL_RANGE[1]),
+            in_range("atol", atol, 0.0, ATOL_MAX, low_open=True))
+
+
+def probe(name: str, fn: object, *args: float) -> float:
+    """Call a caller's function ``fn(*args)`` once, at construction, and return its value.
+
+    A function that raises or returns a non-finite number would otherwise fail (or give a
+    NaN) deep inside an integration; here it is named at once.
+
+    Examples
+    --------
+    >>> probe("force", lambda x: -x, 0.5)
+    -0.5
+    >>> probe("force", lambda x: 1 / x, 0.0)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: force raised ZeroDivisionError (float division by zero) at (0.0,); it must ...
+    """
+    if not callable(fn):
+        raise ValueError(f"{name} must be callable, got {fn!r}")
+    try:
+        with np.errstate(all="ignore"):
+            out = float(np.asarray(fn(*args), dtype=float))
+    except Exception as exc:  # any failure of the caller's function
+        raise ValueError(f"{name} raised {type(exc).__name__} ({exc}) at {args}; it must "
+                         "return a finite number there") from None
+    if not math.isfinite(out):
+        raise ValueError(f"{name} must return a finite number, got {out} at {args}")
+    return out

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from oscillators.core import validate as val
 from oscillators.core.formula import check_symbols
 
 __all__ = []
@@ -40,7 +41,10 @@ def as_sympy(expr: Any, name: str, allowed: tuple[str, ...]) -> sp.Expr:
         expr = sp.Integer(expr)
     elif isinstance(expr, float):
         expr = sp.Float(expr)
-    return check_symbols(expr, allowed, name)
+    expr = check_symbols(expr, allowed, name)
+    if expr.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+        raise ValueError(f"{name} must be finite, got {expr}")
+    return expr
 
 
 def lambdify_in(expr: sp.Expr, names: tuple[str, ...]) -> Callable[..., Any]:
@@ -69,6 +73,7 @@ def function_of_x(obj: Any, name: str, nderiv: int) -> tuple[list[Callable | Non
         derivs = [sp.diff(expr, x, k) for k in range(nderiv + 1)]
         return [lambdify_in(d, ("x",)) for d in derivs], expr
     if callable(obj):
+        val.probe(name, obj, 0.0)
         return [obj] + [None] * nderiv, None
     raise ValueError(f"{name} must be a sympy expression in x or a callable, got {obj!r}")
 

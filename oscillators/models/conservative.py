@@ -249,6 +249,8 @@ def point_on_curve(
     elif callable(y):
         if not (callable(dy) and callable(d2y)):
             raise ValueError("dy and d2y (callables y'(x), y''(x)) are required when y is callable")
+        for name, fn in (("y", y), ("dy", dy), ("d2y", d2y)):
+            val.probe(name, fn, 0.0)
         expr, h, h1, h2, jac = None, y, dy, d2y, None
         eq = r"(1 + y'^2)\ddot x + y'y''\dot x^2 + g\,y' = 0"
     else:

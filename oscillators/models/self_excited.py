@@ -204,6 +204,7 @@ def weakly_nonlinear(f: Any, eps: float) -> WeaklyNonlinear:
         eq = rf"\ddot x + x = {eps:g}\,\left({sp.latex(expr, symbol_names=names)}\right)"
     elif callable(f):
         expr, jac = None, None
+        val.probe("f", f, 0.0, 0.0)
 
         def fn(x: Array, v: Array) -> Array:
             return np.asarray(f(x, v), float) + zeros_of(x, v)

@@ -34,6 +34,8 @@ from typing import Any
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
+from oscillators.core import validate as val
+
 __all__ = []
 
 
@@ -85,6 +87,24 @@ def explorer(
         control.observe(redraw, names="value")
     redraw()
     return w.VBox([w.HBox(list(controls)), out])
+
+
+def initial(name: str, value: Any, low: float, high: float) -> float:
+    """A control's initial value, or a ``ValueError`` naming ``name`` and the control's range.
+
+    A slider would silently clamp a value outside its range (and refuse None or a list
+    with a traitlets error); an explorer says instead what its parameter may be.
+
+    Examples
+    --------
+    >>> initial("eps", 0.5, -0.9, 2.0)
+    0.5
+    >>> initial("eps", 5, -0.9, 2.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: eps must lie in [-0.9, 2.0], got 5
+    """
+    return val.in_range(name, value, low, high)
 
 
 def headless(make: Callable[..., Any], /, *args: Any, **kwargs: Any) -> Any:

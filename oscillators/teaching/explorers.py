@@ -21,7 +21,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from oscillators.asymptotics.averaging import averaging
 from oscillators.asymptotics.relaxation import RelaxationResult, relaxation
+from oscillators.core import validate as val
 from oscillators.figures import (
     draw_coulomb,
     draw_damped_pendulum,
@@ -33,7 +35,7 @@ from oscillators.figures import (
     draw_turbulent,
     draw_van_der_pol,
 )
-from oscillators.teaching._explorer import explorer
+from oscillators.teaching._explorer import explorer, initial
 
 __all__ = [
     "coulomb_explorer",
@@ -73,6 +75,12 @@ def duffing_explorer(eps: float = 0.5, a: float = 1.0, order: int = 1,
     """
     import ipywidgets as w
 
+    eps = initial("eps", eps, -0.9, 2.0)
+    a = initial("a", a, 0.1, 1.0)
+    order = val.integer("order", order, 0)
+    order = int(initial("order", order, 0, 6))
+    t_end = val.in_range("t_end", t_end, 0.0, val.MAX_SPAN, low_open=True)
+
     controls = [w.FloatSlider(value=eps, min=-0.9, max=2.0, step=0.05, description="ε"),
                 w.FloatSlider(value=a, min=0.1, max=1.0, step=0.05, description="a"),
                 w.IntSlider(value=order, min=0, max=6, description="order")]
@@ -97,6 +105,8 @@ def hoop_explorer(omega: float = 2.0) -> Any:
     ('ω', 1.5, (0.0, 3.0))
     """
     import ipywidgets as w
+
+    omega = initial("omega", omega, 0.0, 3.0)
 
     return explorer(draw_hoop,
                     [w.FloatSlider(value=omega, min=0.0, max=3.0, step=0.05, description="ω")])
@@ -126,6 +136,10 @@ def envelope_explorer(
     """
     import ipywidgets as w
 
+    eps = initial("eps", eps, 0.01, 1.0)
+    a0 = initial("a0", a0, 0.1, 5.0)
+    averaging(f)  # f is read (or refused, naming f) before any control is built
+
     controls = [w.FloatSlider(value=eps, min=0.01, max=1.0, step=0.01, description="ε"),
                 w.FloatSlider(value=a0, min=0.1, max=5.0, step=0.05, description="a₀")]
     return explorer(lambda e, a: draw_envelope_comparison(f, e, a), controls)
@@ -152,6 +166,8 @@ def relaxation_explorer(phi: Any = "x**2 - 1", mu: float = 10.0) -> Any:
     """
     import ipywidgets as w
 
+    mu = initial("mu", mu, 1.0, 1000.0)
+
     result = phi if isinstance(phi, RelaxationResult) else relaxation(phi)
     return explorer(lambda m: draw_relaxation_comparison(result, m),
                     [w.FloatLogSlider(value=mu, base=10, min=0, max=3, step=0.05,
@@ -175,6 +191,8 @@ def damped_pendulum_explorer(delta: float = 0.1) -> Any:
     0.1
     """
     import ipywidgets as w
+
+    delta = initial("delta", delta, 0.0, 1.5)
 
     return explorer(lambda d: draw_damped_pendulum(d, n_starts=6, t_end=30.0, density=0.5),
                     [w.FloatSlider(value=delta, min=0.0, max=1.5, step=0.05, description="δ")])
@@ -200,6 +218,9 @@ def coulomb_explorer(c0: float = 0.5, x0: float = -4.2) -> Any:
     {'f0/k': 0.5, 'x0': -4.2}
     """
     import ipywidgets as w
+
+    c0 = initial("c0", c0, 0.05, 1.5)
+    x0 = initial("x0", x0, -6.0, 6.0)
 
     return explorer(draw_coulomb,
                     [w.FloatSlider(value=c0, min=0.05, max=1.5, step=0.05, description="f0/k"),
@@ -229,6 +250,11 @@ def turbulent_explorer(alpha: float = 1.0, x0: float = -3.0, potential: str = "l
     """
     import ipywidgets as w
 
+    alpha = initial("alpha", alpha, 0.1, 3.0)
+    x0 = initial("x0", x0, -3.1, 3.1)
+    if potential not in ("linear", "pendulum"):
+        raise ValueError(f"potential must be 'linear' or 'pendulum', got {potential!r}")
+
     controls = [w.FloatSlider(value=alpha, min=0.1, max=3.0, step=0.1, description="α"),
                 w.FloatSlider(value=x0, min=-3.1, max=3.1, step=0.05, description="x0"),
                 w.Dropdown(options=["linear", "pendulum"], value=potential, description="U")]
@@ -255,6 +281,9 @@ def van_der_pol_explorer(mu: float = 1.0, x0: float = 4.0) -> Any:
     """
     import ipywidgets as w
 
+    mu = initial("mu", mu, 10**-2, 10**1.5)
+    x0 = initial("x0", x0, 0.1, 5.0)
+
     controls = [w.FloatLogSlider(value=mu, base=10, min=-2, max=1.5, step=0.05, description="μ"),
                 w.FloatSlider(value=x0, min=0.1, max=5.0, step=0.1, description="x(0)")]
     return explorer(lambda m, x: draw_van_der_pol(m, start=(x, 0.0)), controls)
@@ -279,6 +308,9 @@ def stick_slip_explorer(v0: float = 0.5, delta: float = 0.01) -> Any:
     (0.5, 0.01, '.3f')
     """
     import ipywidgets as w
+
+    v0 = initial("v0", v0, 0.05, 1.5)
+    delta = initial("delta", delta, 0.0, 0.2)
 
     controls = [w.FloatSlider(value=v0, min=0.05, max=1.5, step=0.05, description="v0"),
                 w.FloatSlider(value=delta, min=0.0, max=0.2, step=0.005, description="δ",

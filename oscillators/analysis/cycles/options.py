@@ -116,7 +116,7 @@ def prepare_flow(
     ...
     ValueError: section must be one of ('v=0', 'x=0'), got 'y=1'
     """
-    center = val.finite("center", center)
+    center = val.magnitude("center", center)
     _require_system(system, center)
     if section not in _SECTIONS:
         raise ValueError(f"section must be one of {_SECTIONS}, got {section!r}")
@@ -124,8 +124,8 @@ def prepare_flow(
         raise ValueError(f"coordinates must be one of {_COORDINATES}, got {coordinates!r}")
     if method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
-    rtol = val.in_range("rtol", rtol, 1e-13, 1e-3)
-    atol = rtol * 1e-2 if atol is None else val.positive("atol", atol)
+    rtol = val.in_range("rtol", rtol, *val.RTOL_RANGE)
+    atol = rtol * 1e-2 if atol is None else val.tolerances(rtol, atol)[1]
     stiffness = float(system.stiffness)
     if stiffness == 1.0:  # the default: the caller did not say, so read it off accel
         stiffness = estimated_stiffness(system, center)

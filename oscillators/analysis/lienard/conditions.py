@@ -107,6 +107,8 @@ def lienard_conditions(
     >>> lienard_conditions("2*delta", "sin(x)").failed             # the damped pendulum
     ['g_positive', 'F_one_positive_zero']
     """
+    if params is not None and not isinstance(params, Mapping):
+        raise ValueError(f"params must be a mapping of names to finite numbers, got {params!r}")
     params = dict(params or {})
     for k, v in params.items():
         if not isinstance(k, str) or isinstance(v, bool) or not isinstance(v, (int, float)) or (

@@ -250,7 +250,7 @@ def _belt_system(
     name: str, restoring: str, v0: float, delta: float, r: Any, r0: float, omega0: float,
     rname: str,
 ) -> BeltFriction:
-    v0 = val.positive("v0", v0)
+    v0 = val.in_range("v0", v0, 0.0, val.MAX_MAGNITUDE, low_open=True)
     delta = val.nonnegative("delta", delta)
     r0 = val.positive("r0", r0)
     omega0 = val.rate("omega0", omega0)

@@ -63,6 +63,8 @@ def turbulent(c: float, potential: Any = None, *, force: Callable | None = None)
     if callable(potential) and not isinstance(potential, sp.Basic):
         if not callable(force):
             raise ValueError("force (a callable -U'(x)) is required when potential is callable")
+        val.probe("potential", potential, 0.0)
+        val.probe("force", force, 0.0)
         u, du, d2u, expr = potential, (lambda x: -np.asarray(force(x), float)), None, None
     else:
         (u, du, d2u), expr = function_of_x(potential, "potential", 2)
@@ -172,6 +174,8 @@ def _potential_gradient(potential: Any, omega0: float) -> tuple[str, Callable[[f
         d = sp.lambdify(xs, sp.diff(potential, xs), modules="math")
         return "general", lambda x: w2 * float(d(x))
     if callable(potential):
+        val.probe("potential", potential, 0.0)
+
         def grad(x: float) -> float:  # fourth-order central difference of U
             h = 1e-3 * (1.0 + abs(x))
             u = potential

@@ -82,6 +82,9 @@ def read_formula(text: str, variables: Sequence[str] = ()) -> sp.Expr:
     ValueError: could not read the formula: calling __import__() is not allowed ...
     """
     canon = {"eps": EPS, "a": A, "tau": TAU, "theta": THETA, "delta": DELTA}
+    if isinstance(variables, str) or not isinstance(variables, (list, tuple)):
+        raise ValueError(f"variables must be a list of names among {sorted(canon)}, got "
+                         f"{variables!r}")
     unknown = [v for v in variables if v not in canon]
     if unknown:
         raise ValueError(f"variables must be among {sorted(canon)}, got {unknown}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import signal
 import threading
+import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
@@ -34,7 +35,8 @@ def call_limited(function: Callable[[float], Any], points: Sequence[float],
     Python thread cannot be stopped). Elsewhere (other threads, Windows) the calls run in a
     daemon thread that is abandoned after the timeout. A process would isolate better but
     cannot receive a lambda defined in a notebook (it cannot be pickled) and costs far more
-    than the limit. Every exception except :class:`KeyboardInterrupt`, including
+    than the limit. A timer the caller had set (a test's own time limit) is restored with
+    what is left of it. Every exception except :class:`KeyboardInterrupt`, including
     ``SystemExit``, becomes an unreadable answer.
 
     Raises
@@ -50,6 +52,8 @@ def call_limited(function: Callable[[float], Any], points: Sequence[float],
             raise _TimeUp
 
         previous = signal.signal(signal.SIGALRM, _ring)
+        outer, _ = signal.getitimer(signal.ITIMER_REAL)  # a caller's own time limit, if any
+        started = time.monotonic()
         signal.setitimer(signal.ITIMER_REAL, seconds)
         try:
             return [function(float(p)) for p in points]
@@ -62,6 +66,9 @@ def call_limited(function: Callable[[float], Any], points: Sequence[float],
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, previous)
+            if outer:  # the caller's timer goes on with what is left of it
+                signal.setitimer(signal.ITIMER_REAL,
+                                 max(outer - (time.monotonic() - started), 1e-6))
     box: dict[str, Any] = {}
 
     def _run() -> None:

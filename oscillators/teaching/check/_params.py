@@ -12,9 +12,11 @@ from oscillators.core import validate as val
 __all__ = []
 
 def finite_param(name: str, value: Any) -> float:
+    """A finite number of the package's bounded magnitude (|value| <= 1e6): an exercise's
+    parameter beyond it means nothing and would overflow the references."""
     if isinstance(value, bool):  # True is not a parameter value
         raise ValueError(f"{name} must be a finite real number, got {value!r}")
-    return val.finite(name, value)
+    return val.magnitude(name, value)
 
 
 def positive_param(name: str, value: Any) -> float:
