@@ -110,7 +110,8 @@ def envelope_comparison(
     n_points = val.integer("n_points", n_points, low=2)
     averaged = averaging(f)  # the one reading of f (text through the formula grammar)
     system = weakly_nonlinear(_perturbation(f, averaged), eps)
-    tr = simulate(system, (a0, 0.0), t_end, events="maximum", n_points=n_points)
+    tr = simulate(system, (a0, 0.0), t_end, events="maximum", n_points=n_points,
+                  method=_method(system, a0))
     if not tr.success:
         raise ValueError(f"the simulation failed: {tr.message}")
     peak_times = np.concatenate([[0.0], tr.events["maximum"]])
@@ -122,6 +123,20 @@ def envelope_comparison(
         peaks=peaks, peak_envelope=peak_envelope,
         max_deviation=float(np.max(np.abs(peaks - peak_envelope))), averaged=averaged,
     )
+
+
+#: The damping rate |da/dv| at the release above which the simulation is stiff: released
+#: far out (van der Pol eps = 0.1 at a0 = 1e3: rate 1e5) an explicit solver would take
+#: minutes, LSODA (which switches to a stiff method) a fraction of a second. The book's
+#: releases (rate below 25) keep the default solver, so their numbers are unchanged.
+STIFF_RATE = 100.0
+
+
+def _method(system: System, a0: float) -> str | None:
+    h = 1e-6 * max(1.0, abs(a0))
+    with np.errstate(all="ignore"):
+        rate = abs(float(system.accel(a0, h)) - float(system.accel(a0, -h))) / (2 * h)
+    return "LSODA" if not rate <= STIFF_RATE else None
 
 
 def _perturbation(f: Any, averaged: AveragingResult) -> Any:

@@ -66,3 +66,17 @@ def test_huge_section_points_are_refused_naming_the_parameter():
 def test_tiny_damping_is_reported_as_unresolved_not_as_a_family():
     with pytest.raises(osc.NoCycleError, match="damping is too weak to resolve"):
         osc.limit_cycle(osc.van_der_pol(1e-8))
+
+
+@pytest.mark.parametrize("guess", [30.0, 1e3, 1e6])
+def test_a_guess_far_out_in_the_stiff_region_is_refused_with_the_range(guess: float) -> None:
+    # from x = 1e3 van der Pol (mu = 1) creeps back for ~1e6 time units: minutes of work
+    with pytest.raises(ValueError, match=r"guess must lie in \(0, 10.05\]"):
+        osc.limit_cycle(osc.van_der_pol(1.0), guess=guess)
+    with pytest.raises(ValueError, match=r"a must lie in \(0, 10.05\]"):
+        osc.return_map(osc.van_der_pol(1.0), a=guess)
+
+
+def test_a_guess_inside_the_range_still_finds_the_cycle() -> None:
+    assert osc.limit_cycle(osc.van_der_pol(1.0), guess=10.0).amplitude == pytest.approx(
+        osc.limit_cycle(osc.van_der_pol(1.0)).amplitude, rel=1e-9)

@@ -16,6 +16,7 @@ from oscillators.analysis.cycles.structure import (
     is_odd_symmetric,
     is_undamped,
     lienard_form,
+    local_stiffness,
 )
 from oscillators.core import validate as val
 from oscillators.core.system import System
@@ -193,7 +194,37 @@ def require_section_point(name: str, a: float, flow: SectionFlow) -> float:
             "> 0 (the upward velocity at x = center)"
         )
         raise ValueError(f"{name} must be {what} for section {flow.section!r}, got {a!r}")
+    _require_resolvable(name, a, flow)
     return a
+
+
+#: How much stiffer than the system near its centre (its ``stiffness``) the flow may be at a
+#: start on the section when an explicit solver integrates it: the orbit from a start far
+#: out, where the damping rate is huge (van der Pol mu = 1 from x = 1000: 1e6), creeps back
+#: for a time of order that rate and would take minutes (bounded work).
+MAX_LOCAL_STIFFNESS = 1e2
+
+
+def _require_resolvable(name: str, a: float, flow: SectionFlow) -> None:
+    if flow.method in ("LSODA", "Radau", "BDF"):
+        return  # a stiff solver (stiff systems): far starts converge in bounded time
+    limit = MAX_LOCAL_STIFFNESS * max(1.0, flow.stiffness)
+
+    def stiffness_at(p: float) -> float:
+        x, v = (p, 0.0) if flow.section == "v=0" else (flow.center, p)
+        return local_stiffness(flow.system, flow.center, x, v)
+
+    here = stiffness_at(a)
+    if not here > limit:  # also NaN: nothing to say
+        return
+    lo, hi = flow.lower_bound, a  # the largest start within the limit, by bisection
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if not stiffness_at(mid) > limit else (lo, mid)
+    raise ValueError(
+        f"{name} = {a:g} is too far out: the flow there is {here:.4g} times stiffer than the "
+        f"frequency, beyond {limit:g} (bounded work); {name} must lie in "
+        f"({flow.lower_bound:g}, {lo:.4g}] for this system")
 
 
 def require_iteration(xtol: float, max_iter: int, n_points: int) -> tuple[float, int, int]:

@@ -6,6 +6,7 @@ of system that has no isolated cycle by its structure), never what the answer is
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -25,6 +26,29 @@ def _sample_accel(system: System, x: Array, v: Array) -> Array:
             return np.asarray(system.accel(x, v), dtype=float) + 0.0 * x
         except Exception:  # a non-vectorised accel: structure detection is skipped
             return np.full(np.shape(x), np.nan)
+
+
+def local_stiffness(system: System, center: float, x: float, v: float) -> float:
+    """``|da/dv| / omega`` at the state ``(x, v)``: how stiff the flow is there.
+
+    ``omega = sqrt(|da/dx|)`` at the equilibrium ``(center, 0)``, as in
+    :func:`estimated_stiffness`; NaN when it cannot be read.
+
+    Examples
+    --------
+    >>> import oscillators as osc
+    >>> round(local_stiffness(osc.van_der_pol(1.0), 0.0, 10.0, 0.0), 3)
+    99.0
+    """
+    h = 1e-6 * max(1.0, abs(x) + abs(v))
+    xs, vs = np.array([x, x]), np.array([v + h, v - h])
+    a = _sample_accel(system, xs, vs)
+    c, k = np.array([center + 1e-6, center - 1e-6]), 1e-6
+    a_x = _sample_accel(system, c, np.zeros(2))
+    omega = float(np.sqrt(abs(a_x[0] - a_x[1]) / (2 * k)))
+    if not omega > 1e-6:
+        return math.nan
+    return float(abs(a[0] - a[1]) / (2 * h)) / omega
 
 
 def estimated_stiffness(system: System, center: float = 0.0) -> float:
