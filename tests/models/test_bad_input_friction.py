@@ -29,6 +29,9 @@ def test_coulomb_turning_points_unchanged_for_the_book() -> None:
 @given(st.floats(min_value=-100.0, max_value=100.0), st.floats(min_value=0.01, max_value=10.0))
 @example(100.0, 0.01)
 @example(-3.5, 0.5)
+@example(-100.0, 0.01)
+@example(100.0, 10.0)
+@example(-100.0, 10.0)
 def test_coulomb_turning_points_count(x0: float, c0: float) -> None:
     seq = osc.coulomb_turning_points(x0, c0)
     assert abs(seq.rest_position) <= c0 * (1 + 1e-9)
@@ -80,3 +83,17 @@ def test_friction_law_that_raises_is_named() -> None:
         osc.stick_slip(r=lambda v: 1 / 0)
     with pytest.raises(ValueError, match="friction law m_r raised"):
         osc.froude_pendulum(m_r=lambda v: 1 / 0)
+
+
+def test_stick_slip_cycle_of_a_slow_belt_whose_transient_sticks_long() -> None:
+    # the transient sticks at t = 3.5 and rides with the belt for 2.6e4 > t_max = 1e4: it
+    # sticks, so the cycle is found (it used to say "does not stick within t_max")
+    cyc = osc.stick_slip_cycle(osc.stick_slip(v0=1e-5))
+    assert cyc.first_stick_time < 10.0
+    assert cyc.reached_time > 1e4
+    assert cyc.period == pytest.approx(cyc.slip_time + (cyc.C[0] - cyc.B[0]) / 1e-5, rel=1e-9)
+
+
+def test_stick_slip_cycle_whose_own_stick_outlasts_t_max_says_so() -> None:
+    with pytest.raises(osc.NoCycleError, match=r"stick phase of the cycle.*ends after t_max = 5"):
+        osc.stick_slip_cycle(osc.stick_slip(v0=1e-5), t_max=5.0)
