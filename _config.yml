@@ -45,9 +45,11 @@ bibtex_bibfiles:
   - book/references.bib
 
 repository:
-  # Where the course hosts this repository (used by the launch and repository buttons).
-  # Set it to your own fork before publishing the HTML.
-  url: https://github.com/oscillators-companion/autonomous-single-oscillator
+  # Where the course hosts this repository, e.g. https://github.com/you/oscillators-book.
+  # Unset, no launch button (Colab, Binder) is shown (bookkit.launch_buttons); once set,
+  # they open this repository's notebooks, whose setup cell installs the package from here
+  # (git+URL@branch) when the site below is not reachable.
+  url: ""
   path_to_book: ""
   branch: main
 
@@ -58,6 +60,11 @@ launch_buttons:
   thebe: false
 
 html:
+  # The address the HTML is published at, e.g. https://you.github.io/oscillators-book/:
+  # the one place it is set. The setup cell of every notebook (bookkit.setup_cell) installs
+  # the package from BASEURL/_static/oscillators-VERSION-py3-none-any.whl; after changing
+  # it run `make clean-notebooks` (the hygiene tests report notebooks not regenerated).
+  baseurl: ""
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
@@ -69,6 +76,10 @@ sphinx:
     - sphinx_exercise
     - sphinx_proof
     - bookkit.sphinxext
+    # the package's wheel into _static, and the intro's install command (bookkit.wheel)
+    - bookkit.wheel
+    # Colab/Binder buttons only once repository.url is set
+    - bookkit.launch_buttons
     # MathJax 3 served from _static (the pages must render with the network off)
     - sphinx-mathjax-offline
   config:

@@ -9,7 +9,9 @@ compares against a fresh run.
 Run ``python -m bookkit.notebooks [--check | --execute] PATH...`` to normalise
 notebooks (``--check``: only report; ``--execute``: run them first, so that the outputs of
 ``nbval-check-output`` cells are recorded afresh). ``make clean-notebooks`` normalises
-``book/``.
+``book/``. The command line also makes the first cell of each notebook of a book the setup
+cell generated from its ``_config.yml`` (:mod:`bookkit.setup_cell`), or reports that it is
+not.
 
 Examples
 --------
@@ -276,20 +278,41 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--check", action="store_true", help="report, do not rewrite")
     parser.add_argument("--execute", action="store_true",
                         help="execute first, recording the outputs of checked cells")
+    from bookkit.setup_cell import setup_cell_problem, with_setup_cell  # it imports this module
+
     args = parser.parse_args(argv)
     bad = 0
     for root in args.paths:
+        setup = _setup_cell_for(pathlib.Path(root))
         for path in notebooks(root):
             nb = execute(path) if args.execute else load(path)
             found = problems(nb)
+            wrong = setup_cell_problem(nb, setup) if setup is not None else None
+            if wrong:
+                found.append(wrong)
             if args.check:
                 for p in found:
                     print(f"{path}: {p}")
                 bad += bool(found)
-            elif found or normalise(nb) != nb:
-                dump(normalise(nb), path)
-                print(f"normalised {path}")
+            else:
+                stored = normalise(nb)
+                if setup is not None:
+                    stored = with_setup_cell(stored, setup)
+                if stored != nb:
+                    dump(stored, path)
+                    print(f"normalised {path}")
     return 1 if bad else 0
+
+
+def _setup_cell_for(path: pathlib.Path) -> dict[str, Any] | None:
+    """The setup cell of the book that holds ``path`` (:mod:`bookkit.setup_cell`), or None
+    outside a book (no ``_config.yml`` and ``pyproject.toml`` above it)."""
+    from bookkit.setup_cell import setup_cell, sources_from_config  # it imports this module
+
+    for folder in [path.resolve(), *path.resolve().parents]:
+        if (folder / "_config.yml").exists() and (folder / "pyproject.toml").exists():
+            return setup_cell(sources_from_config(folder))
+    return None
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """The wheel built from pyproject.toml holds every subpackage and imports in a clean venv.
 
-The wheel is built from a copy of the sources (so the work tree gets no ``build/``), then
+The wheel is built as the book build builds the one it ships (:func:`bookkit.wheel.build_wheel`,
+from a copy of the sources, so the work tree gets no ``build/``), then
 unpacked into a new virtual environment that has no ``oscillators`` of its own and sees the
 project's third-party packages (numpy, scipy, ...) only through a path entry: exactly what
 installing the pure-Python wheel does, without reaching a package registry.
@@ -9,17 +10,16 @@ installing the pure-Python wheel does, without reaching a package registry.
 from __future__ import annotations
 
 import pathlib
-import shutil
 import subprocess
-import sys
 import sysconfig
 import venv
 import zipfile
 
 import pytest
 
+from bookkit.wheel import PACKAGES, build_wheel
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-PACKAGES = ("oscillators", "bookkit")
 
 
 def _subpackages() -> set[str]:
@@ -29,15 +29,8 @@ def _subpackages() -> set[str]:
 
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
-    src = tmp_path_factory.mktemp("src")
-    for name in ("pyproject.toml", "README.md"):
-        shutil.copy(ROOT / name, src / name)
-    for pkg in PACKAGES:
-        shutil.copytree(ROOT / pkg, src / pkg, ignore=shutil.ignore_patterns("__pycache__"))
-    out = tmp_path_factory.mktemp("dist")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--no-build-isolation", "--wheel-dir", str(out), str(src)], check=True)
-    (built,) = out.glob("oscillators-*.whl")
+    built = build_wheel(ROOT, tmp_path_factory.mktemp("dist"))  # the one the site ships
+    assert built.name.startswith("oscillators-")
     return built
 
 

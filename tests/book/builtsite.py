@@ -16,6 +16,7 @@ import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SITE = ROOT / "_build" / "html"
+STUDENT_SITE = ROOT / "_student" / "_build" / "html"
 IN_CI = os.environ.get("CI", "").lower() == "true"
 
 
@@ -30,6 +31,12 @@ def require(condition: bool, reason: str) -> None:
 def require_site() -> pathlib.Path:
     require((SITE / "index.html").exists(), "no built book in _build/html: run `make book`")
     return SITE
+
+
+def require_student_site() -> pathlib.Path:
+    require((STUDENT_SITE / "index.html").exists(),
+            "no built student edition in _student/_build/html: run `make student`")
+    return STUDENT_SITE
 
 
 def chromium_path() -> str | None:

@@ -1,14 +1,15 @@
-"""Shared fixtures: the built site served on localhost (see builtsite.py)."""
+"""Shared fixtures: the built sites served on localhost (see builtsite.py)."""
 
 from __future__ import annotations
 
 import functools
 import http.server
+import pathlib
 import threading
 from collections.abc import Iterator
 
 import pytest
-from builtsite import require_site
+from builtsite import require_site, require_student_site
 
 
 class _Quiet(http.server.SimpleHTTPRequestHandler):
@@ -16,10 +17,8 @@ class _Quiet(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-@pytest.fixture(scope="session")
-def site_url() -> Iterator[str]:
-    """Serve the built site on 127.0.0.1 (a free port) for the session."""
-    root = require_site()
+def _serve(root: pathlib.Path) -> Iterator[str]:
+    """Serve ``root`` on 127.0.0.1 (a free port) until the generator is closed."""
     handler = functools.partial(_Quiet, directory=str(root))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     thread = threading.Thread(target=server.serve_forever, daemon=True)
@@ -29,3 +28,15 @@ def site_url() -> Iterator[str]:
     finally:
         server.shutdown()
         server.server_close()
+
+
+@pytest.fixture(scope="session")
+def site_url() -> Iterator[str]:
+    """Serve the built site on 127.0.0.1 (a free port) for the session."""
+    yield from _serve(require_site())
+
+
+@pytest.fixture(scope="session")
+def student_site_url() -> Iterator[str]:
+    """Serve the built student edition (``make student``) on 127.0.0.1 for the session."""
+    yield from _serve(require_student_site())

@@ -7,6 +7,7 @@ import pytest
 from builtsite import toc_files
 
 from bookkit import notebooks as nbf
+from bookkit.setup_cell import is_setup_cell, setup_cell, setup_cell_problem, sources_from_config
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BOOK = ROOT / "book"
@@ -68,9 +69,17 @@ def test_chapter_file_names_follow_the_spec():
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
-def test_first_code_cell_imports_oscillators(path):
-    cells = code_cells(nbf.load(path))
+def test_first_code_cell_after_the_setup_cell_imports_oscillators(path):
+    cells = [c for c in code_cells(nbf.load(path)) if not is_setup_cell(c)]
     assert cells and re.search(r"^import oscillators as osc\b", source(cells[0]), re.M)
+
+
+def test_every_notebook_starts_with_the_one_generated_setup_cell():
+    cell = setup_cell(sources_from_config(ROOT))
+    firsts = {path.name: source(nbf.load(path)["cells"][0]) for path in NOTEBOOKS}
+    assert set(firsts.values()) == {cell["source"]}, "run `make clean-notebooks`"
+    for path in NOTEBOOKS:
+        assert setup_cell_problem(nbf.load(path), cell) is None, path
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
