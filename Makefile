@@ -10,7 +10,7 @@ STAMP := $(VENV)/.installed
 JB_FLAGS := -W -n --keep-going
 JOBS ?= 2
 
-.PHONY: book test lint clean clean-notebooks check-notebooks record-notebooks lab bench venv
+.PHONY: book test lint clean clean-notebooks check-notebooks record-notebooks lab bench venv pdf
 
 venv: $(STAMP)
 
@@ -60,3 +60,9 @@ clean:
 .PHONY: student
 student: $(STAMP)
 	$(PY) -m bookkit.student --jb-flags="$(JB_FLAGS)" $(STUDENT_ARGS)
+
+# the book and the student edition as one PDF each (_build/pdf/book.pdf, _student/_build/pdf/
+# book.pdf): a single-page build from the execution caches of `make book` / `make student`,
+# printed by Debian's Chromium (bookkit.pdf); run those two first
+pdf: $(STAMP)
+	$(PY) -m bookkit.pdf . $(if $(wildcard _student/_config.yml),_student) --jb-flags="$(JB_FLAGS)"

@@ -80,6 +80,8 @@ sphinx:
     - bookkit.wheel
     # Colab/Binder buttons only once repository.url is set
     - bookkit.launch_buttons
+    # the single-page build of `make pdf` renders what the HTML build renders (bookkit.pdf)
+    - bookkit.pdf
     # MathJax 3 served from _static (the pages must render with the network off)
     - sphinx-mathjax-offline
   config:
