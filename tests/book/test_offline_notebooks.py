@@ -135,10 +135,13 @@ def test_a_downloaded_notebook_installs_the_package_from_the_site_and_runs(
     where = _text(nb["cells"][-1]).split()
     venv_root = str((tmp_path / "venv").resolve())
     assert len(where) == 2 and all(w.startswith(venv_root) for w in where), where
-    last = [c for c in nb["cells"] if c["cell_type"] == "code"][-2]  # before the probe cell
-    assert "checks.show()" in nbf.cell_source(last)
-    assert 'class="osc-checks"' in _text(last)
-    assert "FAIL" not in _text(last)
+    if edition == "full":  # the chapter ends with its check table, every entry passing
+        last = [c for c in nb["cells"] if c["cell_type"] == "code"][-2]  # before the probe
+        assert "checks.show()" in nbf.cell_source(last)
+        assert 'class="osc-checks"' in _text(last) and "FAIL" not in _text(last)
+    else:  # the student's exercise has answer cells and checkers instead of a solution
+        checkers = [c for c in nb["cells"] if "student-check" in c["metadata"].get("tags", [])]
+        assert checkers and all(_text(c).startswith("No answer yet") for c in checkers)
 
 
 def test_setup_cell_says_in_one_sentence_what_to_install_when_no_source_is_reachable(

@@ -113,14 +113,18 @@ def test_every_figure_caption_of_the_edition_is_printed(edition):
 def test_a_check_table_row_of_every_chapter_is_printed(edition):
     pages = pdf_pages(edition)
     ranges = chapter_pages(edition)
-    missing = []
+    missing, with_tables = [], 0
     for (title, _), tables in zip(chapters(edition), check_tables(edition), strict=True):
+        if not tables:  # the student edition's exercises have checkers, no check table
+            assert edition == "student" and title.startswith("Exercise"), title
+            continue
+        with_tables += 1
         text = squash(" ".join(pages[p - 1] for p in ranges[title]))
         printed = [name for table, rows in tables if squash(f"Check table: {table}") in text
                    for name in rows if squash(name) in text]
         if not printed:
             missing.append(title)
-    assert missing == []
+    assert missing == [] and with_tables >= 4
 
 
 @pytest.mark.parametrize("edition", EDITIONS)
@@ -137,11 +141,16 @@ def test_every_chapter_has_its_figures_as_images(edition):
     figures = {name: len(re.findall(r'<img [^>]*src="_images/', body))
                for name, body in zip(parts[1::2], parts[2::2], strict=True)}
     ranges = chapter_pages(edition)
+    counts = {}
     for (title, _), nb_path in zip(chapters(edition), toc_notebooks(EDITIONS[edition]),
                                    strict=True):
         doc = nb_path.relative_to(EDITIONS[edition]).with_suffix("").as_posix()
-        printed = sum(colour[p] for p in ranges[title])
-        assert printed == figures[doc] > 0, (title, printed, figures[doc])
+        counts[title] = (sum(colour[p] for p in ranges[title]), figures[doc])
+    assert all(printed == expected for printed, expected in counts.values()), counts
+    # every chapter of the full book has figures; the student edition loses those of the
+    # solutions, and some exercises then have none
+    with_figures = [t for t, (_, expected) in counts.items() if expected]
+    assert len(with_figures) == 16 if edition == "full" else len(with_figures) >= 4
 
 
 def code_text(edition: str) -> str:
