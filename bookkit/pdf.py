@@ -54,10 +54,10 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic"
                  "--disable-component-update", "--disable-sync"]
 
 #: Run in the page before printing: open the solutions, start each chapter on a new sheet,
-#: wrap long code lines and let every box show all of its content (``overflow: auto`` would
-#: cut it at the sheet's edge); returns the number of chapters. The single page opens with
-#: the book's table of contents (the introduction's toctree), and ``outline=True`` adds it
-#: as PDF bookmarks.
+#: wrap long code lines and table cells and let every box show all of its content
+#: (``overflow: auto`` would cut it at the sheet's edge); returns the number of chapters.
+#: The single page opens with the book's table of contents (the introduction's toctree),
+#: and ``outline=True`` adds it as PDF bookmarks.
 _PREPARE = """() => {
   document.querySelectorAll('.toggle-hidden').forEach(e => e.classList.remove('toggle-hidden'));
   document.querySelectorAll('details').forEach(d => { d.open = true; });
@@ -67,7 +67,12 @@ _PREPARE = """() => {
     span[id^="document-"] + section { break-before: page; }
     figure, img, table.osc-checks tr { break-inside: avoid; }
     pre { white-space: pre-wrap !important; overflow-wrap: anywhere; }
-    * { box-shadow: none !important; overflow: visible !important; }`;
+    * { box-shadow: none !important; overflow: visible !important; }
+    table { width: 100% !important; max-width: 100% !important; }
+    td, th { overflow-wrap: anywhere; font-size: 7.5pt !important; padding: 2px 4px !important; }
+    td code, td pre { font-size: 7pt !important; }
+    th, table.osc-checks td:is(:nth-child(2), :nth-child(7), :nth-child(8)) {
+      overflow-wrap: normal; }`;
   document.head.appendChild(style);
   return document.querySelectorAll('span[id^="document-"] + section').length;
 }"""
