@@ -13,7 +13,11 @@ Nothing in :mod:`oscillators` imports this package. It holds:
   package changed);
 - the student edition: :mod:`bookkit.solutions` finds and removes the solutions,
   :mod:`bookkit.answers` writes the answer cells, :mod:`bookkit.student` builds the edition
-  (``python -m bookkit.student``).
+  (``python -m bookkit.student``);
+- what a reader takes away: :mod:`bookkit.setup_cell`, the generated first cell of every
+  notebook that installs the package where it is missing; :mod:`bookkit.wheel`, the
+  package's wheel shipped with the site; :mod:`bookkit.launch_buttons`, no Colab button
+  without a repository; :mod:`bookkit.pdf`, the book as one PDF (``make pdf``).
 
 Examples
 --------

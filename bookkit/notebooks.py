@@ -34,6 +34,8 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
+from bookkit.setup_cell import setup_cell, setup_cell_problem, sources_from_config, with_setup_cell
+
 __all__ = [
     "CHECK_TAG",
     "cell_source",
@@ -278,8 +280,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--check", action="store_true", help="report, do not rewrite")
     parser.add_argument("--execute", action="store_true",
                         help="execute first, recording the outputs of checked cells")
-    from bookkit.setup_cell import setup_cell_problem, with_setup_cell  # it imports this module
-
     args = parser.parse_args(argv)
     bad = 0
     for root in args.paths:
@@ -307,8 +307,6 @@ def main(argv: list[str] | None = None) -> int:
 def _setup_cell_for(path: pathlib.Path) -> dict[str, Any] | None:
     """The setup cell of the book that holds ``path`` (:mod:`bookkit.setup_cell`), or None
     outside a book (no ``_config.yml`` and ``pyproject.toml`` above it)."""
-    from bookkit.setup_cell import setup_cell, sources_from_config  # it imports this module
-
     for folder in [path.resolve(), *path.resolve().parents]:
         if (folder / "_config.yml").exists() and (folder / "pyproject.toml").exists():
             return setup_cell(sources_from_config(folder))

@@ -37,9 +37,8 @@ import tomllib
 from dataclasses import dataclass
 from typing import Any
 
+import nbformat
 import yaml
-
-from bookkit.notebooks import cell_source, code_cell
 
 __all__ = ["MARKER", "SetupSources", "is_setup_cell", "setup_cell", "setup_cell_problem",
            "sources_from_config", "wheel_name", "with_setup_cell"]
@@ -158,7 +157,16 @@ def setup_cell(sources: SetupSources) -> dict[str, Any]:
                f"{how}, and run the notebook again.")
     text = _TEMPLATE.format(marker=MARKER, site=json.dumps(sources.site), wheel=wheel,
                             git=json.dumps(sources.git), message=json.dumps(message))
-    return code_cell(text, "oscillators-setup", tags=["remove-cell"])
+    cell = nbformat.v4.new_code_cell(text, id="oscillators-setup",
+                                     metadata={"tags": ["remove-cell"]})
+    return json.loads(json.dumps(cell))  # a plain dict, like the cells of a loaded notebook
+
+
+def _source(cell: dict[str, Any]) -> str:
+    # bookkit.notebooks.cell_source, which cannot be imported here: that module's command
+    # line imports this one
+    src = cell.get("source", "")
+    return "".join(src) if isinstance(src, list) else src
 
 
 def is_setup_cell(cell: dict[str, Any]) -> bool:
@@ -166,10 +174,10 @@ def is_setup_cell(cell: dict[str, Any]) -> bool:
 
     Examples
     --------
-    >>> is_setup_cell(code_cell("import oscillators as osc"))
+    >>> is_setup_cell({"cell_type": "code", "source": ["import oscillators as osc"]})
     False
     """
-    return cell.get("cell_type") == "code" and cell_source(cell).startswith(MARKER)
+    return cell.get("cell_type") == "code" and _source(cell).startswith(MARKER)
 
 
 def setup_cell_problem(nb: dict[str, Any], cell: dict[str, Any]) -> str | None:
@@ -180,7 +188,7 @@ def setup_cell_problem(nb: dict[str, Any], cell: dict[str, Any]) -> str | None:
     Examples
     --------
     >>> cell = setup_cell(SetupSources(version="0.1.0"))
-    >>> setup_cell_problem({"cells": [code_cell("x = 1")]}, cell)
+    >>> setup_cell_problem({"cells": [{"cell_type": "code", "source": "x = 1"}]}, cell)
     'the first cell is not the setup cell'
     >>> old = setup_cell(SetupSources(version="0.0.9"))
     >>> setup_cell_problem({"cells": [old]}, cell)
@@ -194,7 +202,7 @@ def setup_cell_problem(nb: dict[str, Any], cell: dict[str, Any]) -> str | None:
     if not cells or not is_setup_cell(cells[0]):
         return "the first cell is not the setup cell"
     first = cells[0]
-    if (cell_source(first) != cell["source"]
+    if (_source(first) != cell["source"]
             or first.get("metadata", {}).get("tags") != cell["metadata"]["tags"]):
         return "the setup cell is not the one generated from _config.yml (run `make " \
                "clean-notebooks`)"
@@ -208,9 +216,9 @@ def with_setup_cell(nb: dict[str, Any], cell: dict[str, Any]) -> dict[str, Any]:
 
     Examples
     --------
-    >>> from bookkit.notebooks import markdown_cell
     >>> cell = setup_cell(SetupSources(version="0.1.0"))
-    >>> nb = {"cells": [markdown_cell("# A"), code_cell("import oscillators as osc")]}
+    >>> nb = {"cells": [{"cell_type": "markdown", "source": "# A"},
+    ...                 {"cell_type": "code", "source": "import oscillators as osc"}]}
     >>> once = with_setup_cell(nb, cell)
     >>> [c["cell_type"] for c in once["cells"]], with_setup_cell(once, cell) == once
     (['code', 'markdown', 'code'], True)
