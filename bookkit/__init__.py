@@ -18,7 +18,11 @@ Nothing in :mod:`oscillators` imports this package. It holds:
   (importing this package turns it on, since every chapter's first cell imports it);
 - the pieces the Sphinx extension registers: :mod:`bookkit.numbering` (textbook numbers
   for figures and exercises), :mod:`bookkit.gallery` (the coverage page's thumbnails),
-  :mod:`bookkit.aria` (roles an accessibility audit accepts).
+  :mod:`bookkit.aria` (roles an accessibility audit accepts);
+- what a reader takes away: :mod:`bookkit.setup_cell`, the generated first cell of every
+  notebook that installs the package where it is missing; :mod:`bookkit.wheel`, the
+  package's wheel shipped with the site; :mod:`bookkit.launch_buttons`, no Colab button
+  without a repository; :mod:`bookkit.pdf`, the book as one PDF (``make pdf``).
 
 Examples
 --------

@@ -10,7 +10,7 @@ import threading
 from collections.abc import Iterator
 
 import pytest
-from builtsite import ROOT, require, require_site
+from builtsite import require_site, require_student_site
 
 
 class _Quiet(http.server.SimpleHTTPRequestHandler):
@@ -42,8 +42,5 @@ def site_url() -> Iterator[str]:
 @pytest.fixture(scope="session")
 def student_site_url() -> Iterator[str]:
     """Serve the built student edition (``make student``) on 127.0.0.1 for the session."""
-    root = ROOT / "_student" / "_build" / "html"
-    require((root / "index.html").exists(),
-            "no student edition in _student/_build/html: run `make student`")
-    with _serve(root) as url:
+    with _serve(require_student_site()) as url:
         yield url
