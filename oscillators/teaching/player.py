@@ -8,10 +8,11 @@ rendered pixels unresampled in a figure of exactly their size, and matplotlib's
 directly here to pass the JPEG quality) writes its self-contained player: the frames
 embedded as JPEG, a slider and buttons, a few lines of JavaScript, nothing to fetch. JPEG
 because the frames are large: a PNG frame of a streamline plot at 60 dpi is about 70 kB, a
-JPEG one 35 kB, and a page with two players must stay below 3 MB. Two things are changed in
+JPEG one 35 kB, and a page with two players must stay below 3 MB. Three things are changed in
 its HTML, and checked to be there so that a new matplotlib cannot slip past: the ``<link>``
 to Font Awesome on a CDN is removed (the book theme serves Font Awesome itself, and the
-pages must not leave the machine), and the frame ``<img>`` gets alt text.
+pages must not leave the machine), the frame ``<img>`` gets alt text and the slider a label
+(an accessibility audit requires both).
 
 Examples
 --------
@@ -28,6 +29,8 @@ Examples
 ...            alt="a line of slope a")
 >>> p.values, p.size, "cdn" in p.html, 'alt="a line of slope a' in p.html
 ((0.0, 0.5, 1.0), (120, 60), False, True)
+>>> 'aria-label="a: the frame shown' in p.html
+True
 """
 
 from __future__ import annotations
@@ -50,6 +53,7 @@ __all__ = ["Player", "player", "render"]
 
 _FONT_AWESOME = re.compile(r'<link rel="stylesheet"\s+href="https://[^"]*font-awesome[^"]*">')
 _FRAME_IMG = '<img id="_anim_img'
+_SLIDER = '<input id="_anim_slider'
 # what to_jshtml must not depend on: a tight bbox or another dpi would change the frame size
 _RC = {"savefig.dpi": "figure", "savefig.bbox": "standard", "savefig.pad_inches": 0.0,
        "savefig.transparent": False, "animation.embed_limit": 8.0,
@@ -165,12 +169,14 @@ def player(sweep: Sweep, *, alt: str, dpi: float = 60.0, fps: float = 4.0) -> Pl
                 page = out.read_text()
         finally:
             plt.close(fig)
-    if not _FONT_AWESOME.search(page) or _FRAME_IMG not in page:
+    if not _FONT_AWESOME.search(page) or _FRAME_IMG not in page or _SLIDER not in page:
         raise RuntimeError("matplotlib's jshtml player changed: check oscillators.teaching.player")
     first, last = sweep.readout(sweep.values[0]), sweep.readout(sweep.values[-1])
     full_alt = (f"{alt.strip().rstrip('.')}; {len(frames)} frames from {first} to {last}, "
                 "chosen with the slider below")
-    page = _FONT_AWESOME.sub("", page).replace(
-        _FRAME_IMG, f'<img alt="{html.escape(full_alt)}" id="_anim_img', 1)
+    slider = f"{sweep.label}: the frame shown, from {first} to {last}"
+    page = (_FONT_AWESOME.sub("", page)
+            .replace(_FRAME_IMG, f'<img alt="{html.escape(full_alt)}" id="_anim_img', 1)
+            .replace(_SLIDER, f'<input aria-label="{html.escape(slider)}" id="_anim_slider', 1))
     return Player(label=sweep.label, values=sweep.values, size=(width, height), alt=full_alt,
                   html=page)
