@@ -86,7 +86,9 @@ def _item(app: Sphinx, fromdoc: str, number: int, found: tuple[str, str, str] | 
     docname, source, caption = found
     name = f"fig-5-{number}{pathlib.Path(source).suffix}"
     thumbnail(pathlib.Path(app.srcdir) / source, pathlib.Path(app.outdir) / GALLERY_DIR / name)
-    src = posixpath.relpath(f"{GALLERY_DIR}/{name}", posixpath.dirname(fromdoc) or ".")
+    # the single-page build (the PDF) puts every document on one page at the top folder
+    here = "." if app.builder.name == "singlehtml" else posixpath.dirname(fromdoc) or "."
+    src = posixpath.relpath(f"{GALLERY_DIR}/{name}", here)
     uri = app.builder.get_relative_uri(fromdoc, docname) + f"#fig-5-{number}"
     link = nodes.reference("", "", internal=True, refuri=uri)
     link += nodes.image(uri=src, candidates={"?": src}, alt=f"{label}: {caption}")

@@ -31,27 +31,20 @@ PosixPath('/book/_build/pdf/book.pdf')
 from __future__ import annotations
 
 import argparse
-import functools
-import http.server
-import os
 import pathlib
 import shutil
 import subprocess
 import sys
-import threading
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
-from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 from urllib.parse import urlparse
 
-__all__ = ["PdfResult", "build_pdf", "build_singlehtml", "pdf_path", "print_pdf", "setup"]
+from bookkit.local_browser import CHROMIUM_ARGS, chromium_path, served
 
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync"]
+__all__ = ["PdfResult", "build_pdf", "build_singlehtml", "pdf_path", "print_pdf", "setup"]
 
 #: Run in the page before printing: open the solutions, start each chapter on a new sheet,
 #: wrap long code lines and table cells and let every box show all of its content
@@ -141,38 +134,6 @@ def build_singlehtml(root: str | pathlib.Path, flags: Sequence[str] = ("-W", "-n
     return out / "index.html"
 
 
-@contextmanager
-def _served(folder: pathlib.Path) -> Iterator[str]:
-    class Quiet(http.server.SimpleHTTPRequestHandler):
-        def log_message(self, *args: object) -> None:
-            pass
-
-    server = http.server.ThreadingHTTPServer(
-        ("127.0.0.1", 0), functools.partial(Quiet, directory=str(folder)))
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_address[1]}"
-    finally:
-        server.shutdown()
-        server.server_close()
-
-
-def chromium_path() -> str:
-    """The Chromium to drive: ``$CHROMIUM`` or Debian's ``chromium``.
-
-    Raises
-    ------
-    FileNotFoundError
-        If there is none (``apt-get install chromium``).
-    """
-    for candidate in (os.environ.get("CHROMIUM"), shutil.which("chromium"),
-                      shutil.which("chromium-browser")):
-        if candidate and pathlib.Path(candidate).exists():
-            return candidate
-    raise FileNotFoundError("no Chromium found: apt-get install chromium, or set CHROMIUM")
-
-
 def print_pdf(html: str | pathlib.Path, out: str | pathlib.Path,
               title: str = "") -> tuple[int, pathlib.Path]:
     """Print the single-page book ``html`` to ``out``; return (chapters, path).
@@ -197,7 +158,7 @@ def print_pdf(html: str | pathlib.Path, out: str | pathlib.Path,
             r.abort()
 
     site = next(p for p in html.parents if (p / "_static").is_dir())
-    with _served(site) as url, sync_playwright() as p:
+    with served(site) as url, sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium_path(), args=CHROMIUM_ARGS)
         try:
             page = browser.new_page()

@@ -113,6 +113,11 @@ BASE: dict[Any, dict[str, Any]] = {
 #: Parameters not swept: the checkers' answers have a sweep of their own.
 NOT_SWEPT = {"answer"}
 
+#: Valid values not called by the sweep, because another test covers them at their cost:
+#: ``static=True`` renders an explorer's static twin (every frame), which
+#: tests/teaching/test_static_twins.py and each book build do.
+NOT_RUN = {("static", "True")}
+
 
 def functions() -> dict[str, Callable[..., Any]]:
     """Every public function: the curated ``osc`` names, ``osc.check``, ``osc.explorers``."""
@@ -141,7 +146,7 @@ def cases() -> list[tuple[str, str, str]]:
         for param in inspect.signature(fn).parameters:
             if param in NOT_SWEPT:
                 continue
-            out += [(name, param, bad) for bad in BAD]
+            out += [(name, param, bad) for bad in BAD if (param, bad) not in NOT_RUN]
     return out
 
 

@@ -170,6 +170,23 @@ def rate(name: str, value: float) -> float:
     return in_range(name, value, 0.0, MAX_RATE, low_open=True)
 
 
+def flag(name: str, value: bool) -> bool:
+    """Return ``value`` unless it is not exactly True or False (1, "yes", None are refused).
+
+    Examples
+    --------
+    >>> flag("static", True)
+    True
+    >>> flag("static", 1)
+    Traceback (most recent call last):
+    ...
+    ValueError: static must be True or False, got 1
+    """
+    if not isinstance(value, bool | np.bool_):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
 def integer(name: str, value: int, low: int | None = None) -> int:
     """Return ``value`` as an int, or raise unless it is an integer (>= ``low``)."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):

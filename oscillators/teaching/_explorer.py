@@ -86,8 +86,12 @@ def explorer(
         drawn once for the initial values. With ``static``, a
         :class:`~oscillators.teaching.player.Player`.
     """
-    if static:
-        return player(sweep(draw, controls, n=frames, errors=errors, failure=failure), alt=alt)
+    if val.flag("static", static):
+        if not isinstance(alt, str) or not alt.strip():
+            raise ValueError(f"alt must say what the figure shows (a non-empty text), got "
+                             f"{alt!r}")
+        return player(sweep(draw, controls, n=val.integer("frames", frames, 2), errors=errors,
+                            failure=failure), alt=alt)
     import ipywidgets as w
     from IPython.display import display
 

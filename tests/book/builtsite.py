@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import os
 import pathlib
-import shutil
 
 import pytest
 import yaml
+
+from bookkit import local_browser
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SITE = ROOT / "_build" / "html"
@@ -40,12 +41,11 @@ def require_student_site() -> pathlib.Path:
 
 
 def chromium_path() -> str | None:
-    """The Chromium to drive: $CHROMIUM, or Debian's /usr/bin/chromium."""
-    for candidate in (os.environ.get("CHROMIUM"), shutil.which("chromium"),
-                      shutil.which("chromium-browser")):
-        if candidate and pathlib.Path(candidate).exists():
-            return candidate
-    return None
+    """The Chromium to drive (:func:`bookkit.local_browser.chromium_path`), or None."""
+    try:
+        return local_browser.chromium_path()
+    except FileNotFoundError:
+        return None
 
 
 def toc_files() -> list[str]:

@@ -13,13 +13,12 @@ from urllib.parse import urlparse
 import pytest
 from builtsite import SITE, chapter_pages, chromium_path, require
 
+from bookkit.local_browser import CHROMIUM_ARGS
+
 playwright_api = pytest.importorskip("playwright.sync_api")
 
 PAGES = chapter_pages()
 LOCAL = {"127.0.0.1", "localhost", "::1", ""}
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync"]
 # page -> what to scroll into view: typeset math and a figure on each
 SCREENSHOTS = {
     "book/intro.html": "table",

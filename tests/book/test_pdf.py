@@ -138,15 +138,22 @@ def test_every_chapter_has_its_figures_as_images(edition):
     single = (EDITIONS[edition] / "_build" / "singlehtml" / "index.html").read_text(
         encoding="utf-8")
     parts = re.split(r'<span id="document-([^"]+)"></span>', single)
-    figures = {name: len(re.findall(r'<img [^>]*src="_images/', body))
-               for name, body in zip(parts[1::2], parts[2::2], strict=True)}
+    # an image is a figure's <img> or the frame of an explorer's player (its src is set by
+    # the player's script); the pages between two chapters' sheets (the coverage page's
+    # thumbnails after the last exercise, say) count for the chapter before them
+    docs = parts[1::2]
+    images = [len(re.findall(r'<img [^>]*(?:src="(?:\.\./)*_images/|id="_anim_img)', body))
+              for body in parts[2::2]]
     ranges = chapter_pages(edition)
+    chapter_docs = [nb_path.relative_to(EDITIONS[edition]).with_suffix("").as_posix()
+                    for nb_path in toc_notebooks(EDITIONS[edition])]
+    starts = [docs.index(doc) for doc in chapter_docs]
     counts = {}
-    for (title, _), nb_path in zip(chapters(edition), toc_notebooks(EDITIONS[edition]),
-                                   strict=True):
-        doc = nb_path.relative_to(EDITIONS[edition]).with_suffix("").as_posix()
-        counts[title] = (sum(colour[p] for p in ranges[title]), figures[doc])
-    assert all(printed == expected for printed, expected in counts.values()), counts
+    for (title, _), a, b in zip(chapters(edition), starts, [*starts[1:], len(docs)],
+                                strict=True):
+        counts[title] = (sum(colour[p] for p in ranges[title]), sum(images[a:b]))
+    wrong = {t: c for t, c in counts.items() if c[0] != c[1]}
+    assert wrong == {}, f"(printed, expected) images: {wrong}"
     # every chapter of the full book has figures; the student edition loses those of the
     # solutions, and some exercises then have none
     with_figures = [t for t, (_, expected) in counts.items() if expected]

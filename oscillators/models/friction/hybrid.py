@@ -341,8 +341,7 @@ class HybridSystem(System):
         max_step = math.inf if max_step == math.inf else val.positive("max_step", max_step)
         n_points = val.integer("n_points", n_points, 2)
         max_switches = val.integer("max_switches", max_switches, 1)
-        if not isinstance(dense, bool):
-            raise ValueError(f"dense must be True or False, got {dense!r}")
+        dense = val.flag("dense", dense)
         if isinstance(events, str) or (isinstance(events, (list, tuple))
                                         and any(isinstance(e, str) for e in events)):
             raise ValueError("events must be Event objects or callables fn(t, x, v) (named "
