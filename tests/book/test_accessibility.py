@@ -21,6 +21,7 @@ texts come from the figure cells' metadata.
 from __future__ import annotations
 
 import pathlib
+from dataclasses import dataclass, field
 from urllib.parse import urlparse
 
 import pytest
@@ -43,6 +44,27 @@ OPEN_ALL = """() => {
 }"""
 
 
+#: Every ``pre`` of a code cell that needs sideways scrolling (its ``scrollWidth`` above its
+#: ``clientWidth``), measured after the audit, when the opened blocks have finished opening.
+WIDE_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
+    .filter(pre => pre.offsetParent !== null && pre.scrollWidth > pre.clientWidth)
+    .map(pre => pre.textContent.split('\\n').reduce((a, b) => a.length > b.length ? a : b))"""
+#: How many code cells are shown (a page whose blocks did not open would show fewer).
+SHOWN_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
+    .filter(pre => pre.offsetParent !== null).length"""
+
+
+@dataclass
+class Audit:
+    """What one pass over every page of an edition found (each page is visited once)."""
+
+    violations: list[str] = field(default_factory=list)
+    external: list[str] = field(default_factory=list)
+    wide_code: list[str] = field(default_factory=list)
+    code_cells: int = 0
+    audited: int = 0
+
+
 def site_pages(root: pathlib.Path) -> list[str]:
     """Every HTML page of a built site (not the theme's templates or the sources)."""
     return sorted(str(p.relative_to(root)) for p in root.rglob("*.html")
@@ -53,8 +75,8 @@ def _is_redirect(root: pathlib.Path, path: str) -> bool:
     return 'http-equiv="Refresh"' in (root / path).read_text(encoding="utf-8")
 
 
-def audit(chromium, base_url: str, root: pathlib.Path) -> tuple[list[str], list[str], int]:
-    """Audit every page of ``root``: (violations, blocked requests, pages audited)."""
+def audit(chromium, base_url: str, root: pathlib.Path) -> Audit:
+    """Audit every page of ``root`` with axe, and measure its code cells at 1280 px."""
     axe = axe_api.Axe()
     context = chromium.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
@@ -69,7 +91,7 @@ def audit(chromium, base_url: str, root: pathlib.Path) -> tuple[list[str], list[
             r.abort()
 
     page.route("**/*", route)
-    found, audited = [], 0
+    result = Audit(external=external)
     try:
         for path in site_pages(root):
             if _is_redirect(root, path):  # index.html: only a refresh to the first chapter
@@ -85,24 +107,36 @@ def audit(chromium, base_url: str, root: pathlib.Path) -> tuple[list[str], list[
                                options={"runOnly": {"type": "rule", "values": [CONTRAST]},
                                         "resultTypes": ["violations"]})
             assert others.response["passes"], f"axe did not run on {path}"
-            audited += 1
+            result.audited += 1
+            result.wide_code += [f"{path}: {line}" for line in page.evaluate(WIDE_CODE)]
+            result.code_cells += page.evaluate(SHOWN_CODE)
             for v in others.response["violations"] + contrast.response["violations"]:
                 targets = [" ".join(n["target"]) for n in v["nodes"][:3]]
                 note = " (alt text missing: set it in the figure cell's metadata)" \
                     if v["id"] == "image-alt" else ""
-                found.append(f"{path}: {v['id']} ({v['impact']}), {len(v['nodes'])} "
+                result.violations.append(f"{path}: {v['id']} ({v['impact']}), {len(v['nodes'])} "
                              f"element(s), e.g. {targets}: {v['help']}{note}")
     finally:
         context.close()
-    return found, external, audited
+    return result
 
 
-def test_full_edition_has_no_wcag_violations(browser, site_url):  # noqa: F811
+@pytest.fixture(scope="module")
+def full_audit(browser, site_url) -> Audit:  # noqa: F811
     assert (SITE / CODE_PAGE).exists()
-    found, external, audited = audit(browser, site_url, SITE)
-    assert audited >= 20
-    assert external == [], f"requests leaving the machine: {external}"
-    assert found == [], "\n".join(found)
+    return audit(browser, site_url, SITE)
+
+
+def test_full_edition_has_no_wcag_violations(full_audit):
+    assert full_audit.audited >= 20
+    assert full_audit.external == [], f"requests leaving the machine: {full_audit.external}"
+    assert full_audit.violations == [], "\n".join(full_audit.violations)
+
+
+def test_no_code_cell_of_the_full_edition_scrolls_sideways_at_1280_px(full_audit):
+    # the solutions' code is shown too (opened), so there are more cells than pages
+    assert full_audit.code_cells > 5 * full_audit.audited
+    assert full_audit.wide_code == [], "\n".join(full_audit.wide_code[:5])
 
 
 def test_the_audit_finds_a_planted_violation(browser):  # noqa: F811

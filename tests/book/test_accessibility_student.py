@@ -1,17 +1,29 @@
 """The axe-core audit of ``test_accessibility.py`` on every page of the student edition
-(``make student``): zero WCAG 2 A/AA violations, no request leaving the machine."""
+(``make student``): zero WCAG 2 A/AA violations, no request leaving the machine, and no code
+cell that scrolls sideways at 1280 px. In a file of its own, so that the two editions'
+audits run on the two cores at once."""
 
 from __future__ import annotations
 
+import pytest
 from builtsite import ROOT
-from test_accessibility import audit
+from test_accessibility import Audit, audit
 from test_browser import browser  # noqa: F401 (the fixture, reused)
 
 STUDENT = ROOT / "_student" / "_build" / "html"
 
 
-def test_student_edition_has_no_wcag_violations(browser, student_site_url):  # noqa: F811
-    found, external, audited = audit(browser, student_site_url, STUDENT)
-    assert audited >= 20
-    assert external == [], f"requests leaving the machine: {external}"
-    assert found == [], "\n".join(found)
+@pytest.fixture(scope="module")
+def student_audit(browser, student_site_url) -> Audit:  # noqa: F811
+    return audit(browser, student_site_url, STUDENT)
+
+
+def test_student_edition_has_no_wcag_violations(student_audit):
+    assert student_audit.audited >= 20
+    assert student_audit.external == [], f"requests leaving the machine: {student_audit.external}"
+    assert student_audit.violations == [], "\n".join(student_audit.violations)
+
+
+def test_no_code_cell_of_the_student_edition_scrolls_sideways_at_1280_px(student_audit):
+    assert student_audit.code_cells > 2 * student_audit.audited
+    assert student_audit.wide_code == [], "\n".join(student_audit.wide_code[:5])

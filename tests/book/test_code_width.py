@@ -6,7 +6,8 @@ width of ``div.cell_input pre`` over that of a character of its font, measured h
 those line lengths (``book/ruff.toml``, ``book/exercises/ruff.toml``, through ``ruff check
 .`` in ``tests/test_lint.py``). In headless Chromium (the visits of ``test_browser.py``,
 offline, solutions opened), every ``pre`` of a code cell fits: its ``scrollWidth`` is not
-above its ``clientWidth``.
+above its ``clientWidth``; that is measured on every page of both editions during their
+accessibility audits (``test_accessibility.py``), which visit each page once.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import pathlib
 import tomllib
 
 import pytest
-from builtsite import ROOT, chapter_pages
+from builtsite import ROOT
 
 pytest.importorskip("playwright.sync_api")
 from test_browser import browser, visit  # noqa: F401  (the fixtures, shared)
@@ -25,7 +26,6 @@ from test_browser import browser, visit  # noqa: F401  (the fixtures, shared)
 CODE_WIDTH = tomllib.loads((ROOT / "book" / "ruff.toml").read_text())["line-length"]
 SOLUTION_WIDTH = tomllib.loads(
     (ROOT / "book" / "exercises" / "ruff.toml").read_text())["line-length"]
-NOTEBOOK_PAGES = [p for p in chapter_pages() if (ROOT / p).with_suffix(".ipynb").exists()]
 
 _WIDTHS = """() => [...document.querySelectorAll('div.cell_input pre')].map(pre => {
     const style = getComputedStyle(pre);
@@ -54,16 +54,6 @@ def test_the_lint_line_lengths_are_what_the_theme_shows_at_1280_px(visit):  # no
     widths = v.page.evaluate(_WIDTHS)
     assert {w["fits"] for w in widths if not w["solution"]} == {CODE_WIDTH}, widths[0]
     assert {w["fits"] for w in widths if w["solution"]} == {SOLUTION_WIDTH}, widths[-1]
-
-
-@pytest.mark.parametrize("path", NOTEBOOK_PAGES)
-def test_no_code_cell_scrolls_sideways_at_1280_px(visit, path):  # noqa: F811
-    v = visit(path)
-    _open_solutions(v)
-    widths = v.page.evaluate(_WIDTHS)
-    wide = [w["text"] for w in widths if w["scroll"] > w["client"]]
-    assert wide == [], f"{len(wide)} code cells scroll sideways; longest lines: {wide[:3]}"
-    assert v.external == [], f"requests leaving localhost: {v.external}"
 
 
 def test_the_notebook_configs_extend_the_project_config():

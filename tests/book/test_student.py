@@ -229,6 +229,8 @@ def output_texts(folder: Path) -> Iterator[tuple[Path, str]]:
     for path in sorted(folder.rglob("*")):
         if not path.is_file() or ".doctrees" in path.parts:
             continue
+        if "_static" in path.parts and "mathjax" in path.parts:
+            continue  # MathJax, copied as it is from sphinx-mathjax-offline (24 MB a build)
         if path.suffix.lower() in (".png", ".jpg", ".jpeg", ".gif", ".ico", ".woff", ".woff2",
                                    ".ttf", ".eot", ".pickle", ".doctree", ".pdf"):
             continue
