@@ -2,8 +2,8 @@
 
 For each question that :data:`oscillators.teaching.check.QUESTIONS` registers for an
 exercise, the student edition shows the question (markdown), a code cell that first
-clears the question's own answer variable and then sets it,
-``answer_5_3_period = None  # your answer: ...``, and a code cell that prints the checker's
+clears the question's own answer variable and then sets it to ``None`` under a comment
+saying what form the answer takes, and a code cell that prints the checker's
 verdict on that variable; with ``None`` the checker says "no answer yet", so the edition
 builds. An instructor may
 change the checkers' parameters for a term (``--set 5.3:eps=0.2``, see
@@ -16,13 +16,15 @@ Examples
 >>> print(next(c for c in cells if c["id"] == "student-5-3-period-c")["source"])
 import oscillators as osc
 <BLANKLINE>
-print(osc.check.exercise_5_3_period(answer_5_3_period, eps=0.2, x0=1.0))
+print(osc.check.exercise_5_3_period(
+    answer_5_3_period, eps=0.2, x0=1.0))
 """
 
 from __future__ import annotations
 
 import ast
 import re
+import textwrap
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -33,6 +35,35 @@ from oscillators.teaching import check
 __all__ = ["answer_variable", "apply_settings", "exercise_number", "question_cells"]
 
 Cell = dict[str, Any]
+
+#: The longest code line an exercise's code cell shows at 1280 px (``book/exercises/
+#: ruff.toml``): the generated cells fit it, so that none scrolls sideways.
+LINE_LENGTH = 69
+
+
+def _comment(text: str) -> str:
+    """``text`` as comment lines that fit :data:`LINE_LENGTH`."""
+    return "\n".join(textwrap.wrap(text, LINE_LENGTH, initial_indent="# ",
+                                    subsequent_indent="# ", break_on_hyphens=False))
+
+
+def _fitted_call(call: str) -> str:
+    """``print(call)`` in lines of at most :data:`LINE_LENGTH`: the arguments go below.
+
+    Examples
+    --------
+    >>> print(_fitted_call("osc.check.exercise_5_1_type(answer_5_1_type, omega=2.0, x=0.0, k=1)"))
+    print(osc.check.exercise_5_1_type(
+        answer_5_1_type, omega=2.0, x=0.0, k=1))
+    """
+    line = f"print({call})"
+    if len(line) <= LINE_LENGTH:
+        return line
+    head, args = call.split("(", 1)
+    lines = textwrap.wrap(args[:-1], LINE_LENGTH - 6, initial_indent="    ",
+                          subsequent_indent="    ", break_long_words=False,
+                          break_on_hyphens=False)
+    return f"print({head}(\n" + "\n".join(lines) + "))"
 
 
 def exercise_number(label: str = "", filename: str = "") -> str | None:
@@ -76,8 +107,8 @@ def question_cells(exercise: str, questions: Sequence[check.Question],
     """The cells inserted for the questions of one exercise.
 
     An introduction, then per question: the question (markdown), the answer cell (it clears
-    the question's variable :func:`answer_variable` with ``...``, then
-    ``answer_5_9_a_eta = None  # your answer: ...``) and the cell that prints the checker's
+    the question's variable :func:`answer_variable` with ``...``, then sets it to ``None``
+    under a comment saying what form the answer takes) and the cell that prints the checker's
     verdict on that variable,
     written with the book's one import form, ``import oscillators as osc``.
     ``changed`` maps a question key to the parameters that differ from the registry's
@@ -86,12 +117,13 @@ def question_cells(exercise: str, questions: Sequence[check.Question],
     Examples
     --------
     >>> cells = question_cells("5.9", check.QUESTIONS["5.9"])
-    >>> len(cells), [line.split("  #")[0] for line in cells[2]["source"].splitlines()]
+    >>> len(cells), [line for line in cells[2]["source"].splitlines() if "#" not in line]
     (7, ['answer_5_9_a_eta = ...', 'answer_5_9_a_eta = None'])
     >>> print(cells[3]["source"])
     import oscillators as osc
     <BLANKLINE>
-    print(osc.check.exercise_5_9_a_eta(answer_5_9_a_eta, f='(1 - v**2/3)*v'))
+    print(osc.check.exercise_5_9_a_eta(
+        answer_5_9_a_eta, f='(1 - v**2/3)*v'))
     """
     if not questions:
         return []
@@ -116,11 +148,12 @@ def question_cells(exercise: str, questions: Sequence[check.Question],
         fmt = q.answer_format.replace("`", "")
         name = answer_variable(exercise, q.key)
         cells.append(markdown_cell(text, f"student-{slug}-{q.key}-q", ["student-question"]))
-        cells.append(code_cell(f"{name} = ...  # cleared first: if the next line fails, the "
-                               f"checker finds no answer, not an old one\n"
-                               f"{name} = None  # your answer: {fmt}",
-                               f"student-{slug}-{q.key}-a", ["student-answer"]))
-        cells.append(code_cell(f"import oscillators as osc\n\nprint({q.call(name)})",
+        cells.append(code_cell(
+            _comment("cleared first: if the next line fails, the checker finds no answer, "
+                     "not an old one") + f"\n{name} = ...\n"
+            + _comment(f"your answer: {fmt}") + f"\n{name} = None",
+            f"student-{slug}-{q.key}-a", ["student-answer"]))
+        cells.append(code_cell(f"import oscillators as osc\n\n{_fitted_call(q.call(name))}",
                                f"student-{slug}-{q.key}-c", ["student-check"]))
     return cells
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import re
 from pathlib import Path
 from typing import Any
 
@@ -100,5 +101,7 @@ def test_each_question_has_its_own_answer_variable() -> None:
         assert len(set(names)) == len(names)
         for i, name in enumerate(names):
             assert name.isidentifier()
-            assert cells[2 + 3 * i]["source"].startswith(f"{name} = ...")
-            assert f"({name}" in cells[3 + 3 * i]["source"]
+            code = [ln for ln in cells[2 + 3 * i]["source"].splitlines()
+                    if not ln.startswith("#")]
+            assert code[0] == f"{name} = ..."  # cleared before it is set
+            assert re.search(rf"\(\s*{name}\b", cells[3 + 3 * i]["source"])

@@ -370,11 +370,15 @@ def test_student_notebook_inserts_questions_where_the_solution_was():
         question, answer, checker = inserted[1 + 3 * i: 4 + 3 * i]
         assert question["cell_type"] == "markdown" and q.text() in _src(question)
         name = answers.answer_variable("5.3", q.key)
-        assert answer["cell_type"] == "code" and _src(answer).startswith(f"{name} = ...")
+        code = [ln for ln in _src(answer).splitlines() if not ln.startswith("#")]
+        assert answer["cell_type"] == "code" and code[0] == f"{name} = ..."  # cleared first
         assert f"\n{name} = None" in _src(answer)
         assert "student-answer" in answer["metadata"]["tags"]
         assert checker["cell_type"] == "code"
-        assert _src(checker) == f"import oscillators as osc\n\nprint({q.call(name)})"
+        # the checker's call, as code (its arguments may go on a second line to fit the cell)
+        expected = f"import oscillators as osc\n\nprint({q.call(name)})"
+        assert ast.dump(ast.parse(_src(checker))) == ast.dump(ast.parse(expected))
+        assert max(map(len, _src(checker).splitlines())) <= answers.LINE_LENGTH
     ids = [c["id"] for c in cells]
     assert len(ids) == len(set(ids))
     nbformat.validate(nbformat.from_dict(nb))
@@ -519,7 +523,8 @@ def test_settings_change_parameters_and_are_pointed_out(tmp_path):
                                                                "5.3:period:x0=0.8"])
     nb = json.loads((repo / "_student" / "notebooks" / "exercises" /
                      "exercise-5-03.ipynb").read_text())
-    text = "\n".join(_src(c) for c in nb["cells"])
+    # a checker call that is too long for the code cell has its arguments on the next line
+    text = "\n".join(_src(c) for c in nb["cells"]).replace("(\n    ", "(")
     assert ("print(osc.check.exercise_5_3_period(answer_5_3_period, eps=0.2, x0=0.8))"
             in text)
     assert ("print(osc.check.exercise_5_3_energy(answer_5_3_energy, eps=0.2, x0=1.0))"
