@@ -50,20 +50,32 @@ def _comment(text: str) -> str:
 def _fitted_call(call: str) -> str:
     """``print(call)`` in lines of at most :data:`LINE_LENGTH`: the arguments go below.
 
+    The arguments are split where the call separates them (read with :mod:`ast`), never
+    inside one: an argument longer than a line gets a line of its own.
+
     Examples
     --------
     >>> print(_fitted_call("osc.check.exercise_5_1_type(answer_5_1_type, omega=2.0, x=0.0, k=1)"))
     print(osc.check.exercise_5_1_type(
         answer_5_1_type, omega=2.0, x=0.0, k=1))
+    >>> print(_fitted_call("osc.check.f(answer, phi='-(1 + x - 3*x**2 + x**3)', mu=10.0, k=2)"))
+    print(osc.check.f(
+        answer, phi='-(1 + x - 3*x**2 + x**3)', mu=10.0, k=2))
     """
     line = f"print({call})"
     if len(line) <= LINE_LENGTH:
         return line
-    head, args = call.split("(", 1)
-    lines = textwrap.wrap(args[:-1], LINE_LENGTH - 6, initial_indent="    ",
-                          subsequent_indent="    ", break_long_words=False,
-                          break_on_hyphens=False)
-    return f"print({head}(\n" + "\n".join(lines) + "))"
+    node = ast.parse(call, mode="eval").body
+    if not isinstance(node, ast.Call):
+        return line
+    args = [ast.get_source_segment(call, a) for a in [*node.args, *node.keywords]]
+    lines = ["    "]
+    for arg in args:
+        if lines[-1].strip() and len(lines[-1]) + len(arg) + 2 > LINE_LENGTH - 2:
+            lines[-1] += ","
+            lines.append("    ")
+        lines[-1] += (", " if lines[-1].strip() else "") + arg
+    return f"print({ast.get_source_segment(call, node.func)}(\n" + "\n".join(lines) + "))"
 
 
 def exercise_number(label: str = "", filename: str = "") -> str | None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import contextlib
 import io
 import re
@@ -105,3 +106,8 @@ def test_each_question_has_its_own_answer_variable() -> None:
                     if not ln.startswith("#")]
             assert code[0] == f"{name} = ..."  # cleared before it is set
             assert re.search(rf"\(\s*{name}\b", cells[3 + 3 * i]["source"])
+            # the checker cell is the registry's call, as code, within the cell's width
+            call = f"import oscillators as osc\n\nprint({qs[i].call(name)})"
+            src = cells[3 + 3 * i]["source"]
+            assert ast.dump(ast.parse(src)) == ast.dump(ast.parse(call)), src
+            assert max(map(len, src.splitlines())) <= answers.LINE_LENGTH, src
