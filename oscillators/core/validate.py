@@ -145,10 +145,7 @@ def magnitude(name: str, value: float, limit: float = MAX_MAGNITUDE) -> float:
     ...
     ValueError: a0 must lie in [-1000000.0, 1000000.0], got 1e+300
     """
-    out = finite(name, value)
-    if not abs(out) <= limit:
-        raise ValueError(f"{name} must lie in [{-limit}, {limit}], got {out!r}")
-    return out
+    return in_range(name, value, -limit, limit)
 
 
 #: The largest frequency-like parameter whose square is still a finite float.
