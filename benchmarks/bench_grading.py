@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import os
 import pathlib
-import resource
 import statistics
 import sys
 import tempfile
@@ -44,11 +43,12 @@ def fill(nb: dict, student: str, right: bool) -> None:
         cell["source"] = f"answer_5_3_{q.key.replace('-', '_')} = {value!r}\n"
 
 
-def cpu_seconds() -> float:
-    """User + system time of this process and of its finished children (the pool's workers,
-    which wait for their kernels)."""
-    me, kids = (resource.getrusage(w) for w in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
-    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+def busy_seconds() -> float:
+    """CPU seconds the whole machine has been busy (``/proc/stat``, all cores): the kernels
+    are the fork server's children, reaped by the system, so no ``getrusage`` counts them."""
+    fields = pathlib.Path("/proc/stat").read_text().split("\n")[0].split()[1:]
+    user, nice, system, _idle, _iowait, irq, softirq, steal = map(int, fields[:8])
+    return (user + nice + system + irq + softirq + steal) / os.sysconf("SC_CLK_TCK")
 
 
 def main() -> int:
@@ -66,9 +66,9 @@ def main() -> int:
             fill(nb, s.id, right=i % 2 == 0)
             (subs / s.id).mkdir(parents=True)
             dump(nb, subs / s.id / SOURCE.name)
-        start, cpu0 = time.perf_counter(), cpu_seconds()
+        start, cpu0 = time.perf_counter(), busy_seconds()
         batch = grade_batch(subs, [s.id for s in roster], SECRET, workers=args.workers)
-        wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu0
+        wall, cpu = time.perf_counter() - start, busy_seconds() - cpu0
     points = {}
     for r in batch.records:
         points[r.student] = points.get(r.student, 0) + r.points
@@ -83,9 +83,9 @@ def main() -> int:
     print(f"per submission (mean of one worker): kernel start {kernel:.2f} s, execution "
           f"{run:.2f} s, judging {judge:.3f} s; machine load average during the run "
           f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    cores = min(args.workers, os.cpu_count() or 1)
-    print(f"CPU time (grader, workers and kernels): {cpu:.1f} s, {cpu / args.students:.2f} s "
-          f"per submission; on {cores} otherwise idle cores that is about {cpu / cores:.0f} s")
+    print(f"CPU time of the whole machine during the run (grader, fork servers, kernels and "
+          f"anything else running): {cpu:.1f} s, {cpu / args.students:.2f} s per submission; "
+          f"{cpu / (wall * (os.cpu_count() or 1)):.0%} of the {os.cpu_count()} cores")
     if wrong:
         print(f"ERROR: {len(wrong)} submissions did not get their points: {wrong[:5]}")
         return 1

@@ -25,7 +25,7 @@ from __future__ import annotations
 import ast
 import re
 import textwrap
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -115,7 +115,8 @@ def answer_variable(exercise: str, key: str) -> str:
 
 
 def question_cells(exercise: str, questions: Sequence[check.Question],
-                   changed: Mapping[str, Mapping[str, Any]] | None = None) -> list[Cell]:
+                   changed: Mapping[str, Mapping[str, Any]] | None = None,
+                   agree: Collection[str] = ()) -> list[Cell]:
     """The cells inserted for the questions of one exercise.
 
     An introduction, then per question: the question (markdown), the answer cell (it clears
@@ -124,7 +125,9 @@ def question_cells(exercise: str, questions: Sequence[check.Question],
     verdict on that variable,
     written with the book's one import form, ``import oscillators as osc``.
     ``changed`` maps a question key to the parameters that differ from the registry's
-    defaults; they are pointed out, since the exercise statement may still show the old ones.
+    defaults; they are pointed out, as differing from the exercise statement, or, when all
+    are named in ``agree`` (the statement prints them restated or not at all,
+    :func:`bookkit.statements.restate_statement`), as differing from the textbook's.
 
     Examples
     --------
@@ -154,7 +157,11 @@ def question_cells(exercise: str, questions: Sequence[check.Question],
         text = f"**Question {exercise} ({letter}).** {q.text()}\n\nAnswer with {q.answer_format}."
         if q.params:
             text += f" The checker uses {_param_text(q.params)}."
-        if changed.get(q.key):
+        if changed.get(q.key) and set(changed[q.key]) <= set(agree):
+            text += (f"\n\n```{{note}}\nThe values {_param_text(changed[q.key])} are this "
+                     "course's own; the textbook's exercise uses others, so the results it "
+                     "prints do not apply.\n```")
+        elif changed.get(q.key):
             text += (f"\n\n```{{note}}\nFor this course the values {_param_text(changed[q.key])} "
                      "differ from the exercise statement above: use these.\n```")
         fmt = q.answer_format.replace("`", "")

@@ -1,8 +1,10 @@
 """Run one submitted notebook in a fresh, limited kernel and read its answers (nbclient).
 
 Each run gets a temporary directory of its own (the kernel's working directory and
-``HOME``), a kernel started by :mod:`bookkit.grading.limited_kernel` (memory, CPU and file
-size limits set in the kernel process), and a scrubbed environment: only ``PATH``,
+``HOME``), a new kernel process, forked by this worker's fork server
+(:mod:`bookkit.grading.forked_kernel`: the libraries imported, no student code ever run)
+and started by :mod:`bookkit.grading.limited_kernel` (memory, CPU and file size limits set
+in the kernel process), and a scrubbed environment: only ``PATH``,
 ``LANG`` and a few settings that keep the kernel cheap, so that no variable of the
 grader's (the course secret above all) reaches student code. nbclient runs the cells one
 at a time, which gives a time limit per cell (its ``timeout``) and per notebook (what is
@@ -20,6 +22,7 @@ import os
 import sys
 import tempfile
 import time
+import uuid
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,6 +35,7 @@ from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 
 from bookkit.grading.extract import parse_answers, read_code
+from bookkit.grading.forked_kernel import ForkedProvisioner
 
 __all__ = ["Execution", "Limits", "run_submission"]
 
@@ -106,8 +110,13 @@ def _kernel_manager(specs: str, limits: Limits) -> AsyncKernelManager:
             "-f", "{connection_file}"]
     (folder / "kernel.json").write_text(json.dumps(
         {"argv": argv, "display_name": "graded (limited)", "language": "python"}))
-    return AsyncKernelManager(kernel_name=KERNEL_NAME,
-                              kernel_spec_manager=KernelSpecManager(kernel_dirs=[specs]))
+    km = AsyncKernelManager(kernel_name=KERNEL_NAME, kernel_id=str(uuid.uuid4()),
+                            kernel_spec_manager=KernelSpecManager(kernel_dirs=[specs]))
+    km.provisioner = ForkedProvisioner(kernel_id=km.kernel_id, kernel_spec=km.kernel_spec,
+                                       parent=km)
+    km.provisioner.server_env = scrubbed_env(tempfile.gettempdir())
+    km.provisioner.startup_seconds = limits.startup_seconds
+    return km
 
 
 def _read(client: NotebookClient, names: Sequence[str], index: int) -> dict[str, Any] | None:

@@ -1,4 +1,4 @@
-"""Start an IPython kernel under resource limits: the grader's kernel-launch wrapper.
+"""Start IPython kernels under resource limits: the grader's kernel launcher.
 
 ``python limited_kernel.py MEMORY_MB CPU_SECONDS -f CONNECTION_FILE`` sets, in the kernel's
 own process and before any student code runs, the limits of :func:`resource.setrlimit`:
@@ -8,14 +8,35 @@ a file it may write (``RLIMIT_FSIZE``, 64 MB); then it runs ipykernel's own laun
 jupyter_client starts kernels from a kernel spec's command line, so a wrapper in that
 command line is its documented way to run code in the kernel process first (a
 ``preexec_fn`` would also work but is unsafe in a threaded grader, e.g. a dask worker).
-:mod:`bookkit.grading.kernel` runs this file by its path, so that starting a kernel does
-not import the grading package.
+
+``python limited_kernel.py --serve MODULE ...`` is the fork server of
+:mod:`bookkit.grading.forked_kernel`: it imports ipykernel and the named modules (what the
+book's notebooks import; one that fails to import is skipped), then reads requests, one
+JSON line each on its standard input, and answers each with the process id of a new
+kernel on its standard output. That kernel is a ``fork()`` of the server: a new process in
+its own process group, in the request's working directory, with the request's environment
+and under the same limits. No student code ever runs in the server, so every kernel starts
+as fresh as one launched from scratch, only without the second of imports that dominates a
+short notebook (``benchmarks/bench_grading.py``). The server is started from a scrubbed
+environment, never forked from the grader, so nothing of the grader's memory (the course
+secret) is in it; it ends when its standard input closes, and its kernels, which watch it
+as their parent, end with it. Neither jupyter_client (its provisioners start every kernel
+with ``subprocess.Popen``) nor ipykernel has such a launcher.
+
+:mod:`bookkit.grading.kernel` runs this file by its path, so that starting a kernel or the
+server does not import the grading package.
 """
 
 from __future__ import annotations
 
+import importlib
+import json
+import os
 import resource
+import signal
 import sys
+import tempfile
+import traceback
 
 __all__: list[str] = []
 
@@ -40,5 +61,56 @@ def main(argv: list[str]) -> None:
     kernelapp.launch_new_instance()
 
 
+def _kernel(request: dict) -> None:
+    """In the forked child: become the kernel of ``request``; never returns."""
+    try:
+        os.setpgid(0, 0)
+        signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+        devnull = os.open(os.devnull, os.O_RDWR)
+        os.dup2(devnull, 0)  # not the server's request pipe
+        os.dup2(2, 1)  # not the server's answer pipe
+        os.chdir(request["cwd"])
+        os.environ.clear()
+        os.environ.update(request["env"])
+        tempfile.tempdir = None  # found again from TMPDIR
+        apply_limits(int(request["memory_mb"]), int(request["cpu_seconds"]))
+        # the server is the parent to watch: ipykernel ends the kernel when it is gone
+        sys.argv = ["ipykernel_launcher", f"--IPKernelApp.parent_handle={os.getppid()}",
+                    "-f", request["connection_file"]]
+        from ipykernel import kernelapp
+
+        kernelapp.launch_new_instance()
+    except BaseException:  # the kernel did not start: say why, on the grader's stderr
+        traceback.print_exc()
+    finally:
+        os._exit(0)
+
+
+def serve(modules: list[str]) -> None:
+    """Import ``modules``, then fork a kernel for every request line until stdin closes."""
+    from ipykernel import kernelapp  # noqa: F401  (imported once, here)
+
+    for name in modules:
+        try:
+            importlib.import_module(name)
+        except Exception:  # a library the grading machine lacks: the kernel imports it
+            pass
+    signal.signal(signal.SIGCHLD, signal.SIG_IGN)
+    for line in sys.stdin:
+        request = json.loads(line)
+        pid = os.fork()
+        if pid == 0:
+            _kernel(request)
+        try:
+            os.setpgid(pid, pid)  # as the child does: whichever runs first
+        except OSError:
+            pass
+        sys.stdout.write(json.dumps({"pid": pid}) + "\n")
+        sys.stdout.flush()
+
+
 if __name__ == "__main__":  # pragma: no cover
-    main(sys.argv)
+    if sys.argv[1:2] == ["--serve"]:
+        serve(sys.argv[2:])
+    else:
+        main(sys.argv)

@@ -312,7 +312,8 @@ SECRET_TEXT = ("The lopsided well makes the mass linger on the shallow side, whi
 def exercise_nb(label: str = "ex-5-3") -> dict:
     return notebook([
         md("# Exercise 5.3: a test"),
-        md(f"````{{exercise}}\n:label: {label}\n\nFind the period.\n````"),
+        md(f"````{{exercise}}\n:label: {label}\n\nTake $\\varepsilon = 0.1$ and release from "
+           "rest at $x(0) = 1$. Find the period.\n\n(Textbook Exercise 5.3.)\n````"),
         code("import oscillators as osc\n\nchecks = bookkit.CheckTable('Exercise 5.3')"),
         md(f"```{{solution-start}} {label}\n:class: dropdown\n```\n\n{SECRET_TEXT}."),
         code(SECRET_CODE + "\nchecks.number('period of the lopsided test spring', '6.312', "
@@ -530,7 +531,13 @@ def test_settings_change_parameters_and_are_pointed_out(tmp_path):
     assert ("print(osc.check.exercise_5_3_energy(answer_5_3_energy, eps=0.2, x0=1.0))"
             in text)
     assert "from oscillators import check" not in text
-    assert "differ from the exercise statement" in text
+    # eps, changed for every question, is restated; x0, changed for one, is pointed out
+    statement = next(_src(c) for c in nb["cells"] if "{exercise}" in _src(c))
+    assert "Take $\\varepsilon = 0.2$ and release from rest at $x(0) = 1$." in statement
+    assert "the textbook's: $\\varepsilon = 0.1$.)" in statement
+    notes = {c["id"]: _src(c) for c in nb["cells"] if c["id"].endswith("-q")}
+    assert "differ from the exercise statement" in notes["student-5-3-period-q"]
+    assert "`eps = 0.2` are this course's own" in notes["student-5-3-energy-q"]
     assert check.QUESTIONS["5.3"][2].params["eps"] == 0.1  # the registry is untouched
 
 

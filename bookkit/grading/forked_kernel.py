@@ -1,0 +1,169 @@
+"""Graded kernels forked from a server that has the libraries imported (jupyter_client side).
+
+:class:`ForkedProvisioner` is a jupyter_client kernel provisioner, the library's extension
+point for how a kernel process is started. It starts a kernel as
+:class:`~jupyter_client.provisioning.LocalProvisioner` would, with the same command line
+(that of :mod:`bookkit.grading.limited_kernel`), environment, working directory and
+connection file, except that the process comes from this worker's fork server
+(``limited_kernel.py --serve``): a new process whose libraries are already imported. It is
+managed through a pidfd (:class:`ForkedProcess`), since it is the server's child, not
+ours. When the server cannot be started or does not answer, the provisioner falls back to
+LocalProvisioner's own launch, so grading never depends on it.
+
+One server per grading process (a pool worker, or a dask worker's process, whose threads
+share it under a lock), started on first use and ended with that process.
+"""
+
+from __future__ import annotations
+
+import atexit
+import json
+import os
+import select
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+from jupyter_client.connect import KernelConnectionInfo
+from jupyter_client.provisioning import LocalProvisioner
+
+__all__ = ["PRELOAD", "ForkServer", "ForkedProcess", "ForkedProvisioner"]
+
+SERVER = Path(__file__).with_name("limited_kernel.py")
+PRELOAD = ("numpy", "scipy.integrate", "scipy.optimize", "sympy", "matplotlib.pyplot",
+           "IPython.display", "oscillators", "bookkit")
+
+
+class ForkedProcess:
+    """The part of :class:`subprocess.Popen` a provisioner uses, for a process that is not
+    our child: it is watched and signalled through a pidfd (Linux), so a reused process id
+    is never mistaken for it. Its exit status is not ours to read: it is -1 once it ended.
+
+    Examples
+    --------
+    >>> child = subprocess.Popen([sys.executable, "-c", "pass"])
+    >>> handle = ForkedProcess(child.pid)
+    >>> _ = child.wait(); handle.wait(timeout=5)
+    -1
+    """
+
+    stdin = stdout = stderr = None
+
+    def __init__(self, pid: int) -> None:
+        self.pid = pid
+        self.returncode: int | None = None
+        try:
+            self._fd: int | None = os.pidfd_open(pid)
+        except ProcessLookupError:  # already gone
+            self._fd, self.returncode = None, -1
+
+    def _ended(self, timeout: float) -> bool:
+        if self._fd is not None and select.select([self._fd], [], [], timeout)[0]:
+            os.close(self._fd)
+            self._fd, self.returncode = None, -1
+        return self.returncode is not None
+
+    def poll(self) -> int | None:
+        return self.returncode if self._ended(0) else None
+
+    def wait(self, timeout: float | None = None) -> int:
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while not self._ended(0.1):
+            if deadline is not None and time.monotonic() > deadline:
+                raise subprocess.TimeoutExpired(str(self.pid), timeout or 0)
+        return -1
+
+    def send_signal(self, signum: int) -> None:
+        if self._fd is not None:
+            try:
+                signal.pidfd_send_signal(self._fd, signum)
+            except ProcessLookupError:
+                pass
+
+    def kill(self) -> None:
+        self.send_signal(signal.SIGKILL)
+
+    def terminate(self) -> None:
+        self.send_signal(signal.SIGTERM)
+
+
+class ForkServer:
+    """This process's fork server: :meth:`fork` asks it for a kernel process.
+
+    ``env`` is the server's whole environment (the grader passes a scrubbed one).
+    """
+
+    _lock = threading.Lock()
+    _current: ForkServer | None = None
+
+    def __init__(self, env: dict[str, str], modules: tuple[str, ...] = PRELOAD) -> None:
+        self.owner = os.getpid()  # a pool worker forked from this process starts its own
+        self.process = subprocess.Popen(
+            [sys.executable, str(SERVER), "--serve", *modules], stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE, env=env, cwd=env.get("HOME"), text=True)
+        atexit.register(self.close)
+
+    @classmethod
+    def shared(cls, env: dict[str, str]) -> ForkServer:
+        """The server of this process, started with ``env`` on first use."""
+        with cls._lock:
+            server = cls._current
+            if server is None or server.owner != os.getpid() or server.process.poll() is not None:
+                cls._current = cls(env)
+            return cls._current
+
+    def fork(self, request: dict[str, Any], timeout: float) -> int:
+        """The process id of a new kernel for ``request``; OSError if the server fails."""
+        with self._lock:
+            assert self.process.stdin is not None and self.process.stdout is not None
+            self.process.stdin.write(json.dumps(request) + "\n")
+            self.process.stdin.flush()
+            if not select.select([self.process.stdout], [], [], timeout)[0]:
+                self.close()
+                raise OSError(f"the fork server did not answer within {timeout:g} s")
+            line = self.process.stdout.readline()
+        if not line:
+            raise OSError("the fork server ended")
+        return int(json.loads(line)["pid"])
+
+    def close(self) -> None:
+        if self.owner == os.getpid() and self.process.poll() is None:
+            if self.process.stdin:
+                self.process.stdin.close()
+            try:
+                self.process.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+
+
+class ForkedProvisioner(LocalProvisioner):
+    """LocalProvisioner whose kernel process is forked by :class:`ForkServer`.
+
+    ``server_env`` (the server's environment; None launches as LocalProvisioner does) and
+    ``startup_seconds`` (how long to wait for the server's first answer, which includes its
+    imports) are set by the grader.
+    """
+
+    server_env: dict[str, str] | None = None
+    startup_seconds: float = 60.0
+
+    async def launch_kernel(self, cmd: list[str], **kwargs: Any) -> KernelConnectionInfo:
+        """Fork the kernel of ``cmd`` (``python limited_kernel.py MB CPU -f FILE``)."""
+        if self.server_env is None:
+            return await super().launch_kernel(cmd, **kwargs)
+        try:
+            server = ForkServer.shared(self.server_env)
+            pid = server.fork({"cwd": str(kwargs.get("cwd") or os.getcwd()),
+                               "env": dict(kwargs["env"]), "memory_mb": cmd[2],
+                               "cpu_seconds": cmd[3], "connection_file": cmd[cmd.index("-f") + 1]},
+                              self.startup_seconds)
+        except (OSError, ValueError, KeyError, IndexError):
+            return await super().launch_kernel(cmd, **kwargs)
+        self.process = ForkedProcess(pid)  # type: ignore[assignment]
+        self.pid = self.pgid = pid
+        self.cwd = kwargs.get("cwd", os.getcwd())
+        return self.connection_info
