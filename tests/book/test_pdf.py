@@ -173,3 +173,22 @@ def test_math_is_typeset_no_tex_left_outside_the_code(edition):
     raw = [line for page in pdf_pages(edition) for line in page.splitlines()
            if ("$" in line or "\\frac" in line) and squash(line) not in code]
     assert raw == [], raw[:10]
+
+
+@pytest.mark.parametrize("edition", EDITIONS)
+def test_every_line_of_every_cell_output_is_printed_whole(edition):
+    # a line that ran past the sheet's edge would be cut off and missing from the text layer
+    # (read with -layout, which keeps the columns of a printed table on their line)
+    path = pdf_path(EDITIONS[edition])
+    pdf_pages(edition)  # requires the PDF
+    text = squash(subprocess.run(["pdftotext", "-layout", str(path), "-"], check=True,
+                                 capture_output=True, text=True).stdout)
+    single = (EDITIONS[edition] / "_build" / "singlehtml" / "index.html").read_text("utf-8")
+    outputs = re.findall(r'<div class="cell_output[^"]*">(.*?)</div>\s*</div>', single, re.S)
+    lines = [squash(html_lib.unescape(re.sub(r"<[^>]+>", "", line)))
+             for out in outputs for pre in re.findall(r"<pre[^>]*>(.*?)</pre>", out, re.S)
+             for line in pre.splitlines()]
+    lines = [line for line in lines if line]
+    assert len(lines) > (100 if edition == "full" else 20)
+    missing = [line for line in lines if line not in text]
+    assert missing == [], missing[:5]
