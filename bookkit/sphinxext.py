@@ -14,7 +14,8 @@ It does these things, registered by :func:`setup` (listed in ``_config.yml``):
 - **Textbook numbers** for the textbook's figures and the exercises, instead of Sphinx's
   running count (:mod:`bookkit.numbering`).
 - **Accessible markup** where docutils' roles fail an audit (:mod:`bookkit.aria`), and the
-  book's stylesheet (``bookkit/static/bookkit.css``).
+  book's stylesheet (``bookkit/static/bookkit.css``), icon (``favicon.svg``) and script
+  (``bookkit.js``: scrollable blocks revealed by opening a solution become focusable).
 - **No stale outputs.** When the source of the packages changed since the last build
   (:func:`bookkit.package_hash.package_hash`), the notebook cache is emptied
   (:func:`bookkit.cache.fresh_cache`) and every notebook is marked outdated, since Sphinx
@@ -198,6 +199,8 @@ def _outdated_by_package(app: Sphinx, env: BuildEnvironment, added: set[str],
 
 def _add_static(app: Sphinx, config: Any) -> None:
     config.html_static_path.append(str(STATIC))
+    # the tab's icon; without one every browser asks for /favicon.ico and gets a 404
+    config.html_favicon = config.html_favicon or str(STATIC / "favicon.svg")
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
@@ -239,6 +242,7 @@ def setup(app: Sphinx) -> dict[str, Any]:
     app.add_directive("figure-gallery", FigureGallery)
     app.connect("config-inited", _add_static)
     app.add_css_file("bookkit.css")
+    app.add_js_file("bookkit.js")
     app.connect("doctree-read", _collect_checks)
     app.connect("env-purge-doc", _purge)
     app.connect("env-get-outdated", _outdated_by_package)

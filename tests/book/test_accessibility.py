@@ -1,4 +1,5 @@
-"""An axe-core audit of every page of both built editions, in headless Chromium (issue #17).
+"""One visit to every page of both built editions, in headless Chromium: an axe-core audit
+(issue #17) and the checks every page must pass in a browser.
 
 Each page of the full edition (``_build/html``) and of the student edition
 (``_student/_build/html``, audited in ``test_accessibility_student.py``, so that the two
@@ -16,6 +17,12 @@ element of every page.
 
 Images whose alt text is missing are reported as such (``image-alt``): alt
 texts come from the figure cells' metadata.
+
+The same visit records what a reader's browser must do on every page: load with no console
+error and no request leaving the machine, typeset all its math with the MathJax served from
+the build, load every image, and (on the exercise pages) show each solution collapsed until
+its title is clicked. One visit per page, since loading and typesetting a page costs more
+than any of the checks.
 """
 
 from __future__ import annotations
@@ -36,11 +43,15 @@ CONTRAST = "color-contrast"
 # the code cells' tokens are measured for contrast on this page only (same stylesheet on all)
 CODE_PAGE = "book/sections/5-3-self-excited-oscillator.html"
 CODE = {"exclude": [[".cell_input"]]}
-# every collapsed block open (solutions, toggles, <details>), so that axe sees its content
+# every collapsed block open (solutions, toggles, <details>), so that axe sees its content:
+# one click on each collapsed block's toggle button (for an admonition the click reaches its
+# title's handler, as a reader's click on the title does; a second click, on the title and
+# then on its button, would close it again)
 OPEN_ALL = """() => {
   document.querySelectorAll('details').forEach(d => { d.open = true; });
-  document.querySelectorAll('.dropdown > .admonition-title, .toggle-button').forEach(
-    b => { if (!b.closest('.toggle-shown')) b.click(); });
+  document.querySelectorAll('button.toggle-button').forEach(b => {
+    const item = document.getElementById(b.dataset.target);
+    if (item && item.classList.contains('toggle-hidden')) b.click(); });
 }"""
 
 
@@ -52,6 +63,26 @@ WIDE_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
 #: How many code cells are shown (a page whose blocks did not open would show fewer).
 SHOWN_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
     .filter(pre => pre.offsetParent !== null).length"""
+#: The theme's scan for scrollable blocks (debounced) has run since the blocks opened: every
+#: block that scrolls has a tab stop. A page where it never runs fails here, by time-out.
+SETTLED = """() => [...document.querySelectorAll('pre, .cell_output > .output')]
+    .every(e => !(e.scrollWidth > e.clientWidth || e.scrollHeight > e.clientHeight)
+                || e.tabIndex === 0)"""
+#: The text of every math element MathJax left untypeset.
+UNTYPESET = """() => [...document.querySelectorAll('.math')]
+    .filter(e => !e.querySelector('mjx-container')).map(e => e.textContent.slice(0, 60))"""
+#: Every image that did not load.
+BROKEN_IMAGES = """() => [...document.images]
+    .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)"""
+#: For each exercise solution: is its body (what follows its title) shown?
+#: (Shown as Playwright defines it: a box of some size, not ``visibility: hidden``; the
+#: collapsed body keeps ``display``, so ``checkVisibility()`` would call it shown.)
+SOLUTIONS_SHOWN = """() => [...document.querySelectorAll('.solution.dropdown')].map(s => {
+    const body = s.querySelector(':scope > :not(.admonition-title)');
+    if (body === null) return false;
+    const box = body.getBoundingClientRect();
+    return box.width > 0 && box.height > 0 && getComputedStyle(body).visibility !== 'hidden';
+    })"""
 
 
 @dataclass
@@ -63,6 +94,12 @@ class Audit:
     wide_code: list[str] = field(default_factory=list)
     code_cells: int = 0
     audited: int = 0
+    errors: list[str] = field(default_factory=list)
+    untypeset: list[str] = field(default_factory=list)
+    broken_images: list[str] = field(default_factory=list)
+    typeset_pages: int = 0
+    #: exercise page -> (solutions shown at load, shown once their titles were clicked)
+    solutions: dict[str, tuple[list[bool], list[bool]]] = field(default_factory=dict)
 
 
 def site_pages(root: pathlib.Path) -> list[str]:
@@ -92,16 +129,33 @@ def audit(chromium, base_url: str, root: pathlib.Path) -> Audit:
 
     page.route("**/*", route)
     result = Audit(external=external)
+    # console errors are the page's own until the audit starts: axe then fetches the
+    # stylesheets itself, and resolves the theme's ``@import "../basic.css"`` against the
+    # site's root (a 404 of axe's, not of the page)
+    current: list[str | None] = [None]
+
+    def error(text: str) -> None:
+        if current[0] is not None:
+            result.errors.append(f"{current[0]}: {text}")
+
+    page.on("console", lambda m: m.type == "error" and error(f"{m.text} ({m.location['url']})"))
+    page.on("pageerror", lambda e: error(str(e)))
     try:
         for path in site_pages(root):
             if _is_redirect(root, path):  # index.html: only a refresh to the first chapter
                 continue
+            current[0] = path
             page.goto(f"{base_url}/{path}", wait_until="load")
             if page.locator(".math").count():
                 page.wait_for_function("window.MathJax && MathJax.startup && "
                                        "MathJax.startup.promise", timeout=20000)
                 page.evaluate("MathJax.startup.promise")
-            page.evaluate(OPEN_ALL)
+                result.typeset_pages += 1
+                result.untypeset += [f"{path}: {t}" for t in page.evaluate(UNTYPESET)]
+            at_load = page.evaluate(SOLUTIONS_SHOWN)
+            page.evaluate(OPEN_ALL)  # clicks each solution's title, as a reader would
+            current[0] = None
+            page.wait_for_function(SETTLED, timeout=10000)
             others = axe.run(page, options={**OPTIONS, "rules": {CONTRAST: {"enabled": False}}})
             contrast = axe.run(page, context=None if path == CODE_PAGE else CODE,
                                options={"runOnly": {"type": "rule", "values": [CONTRAST]},
@@ -110,6 +164,9 @@ def audit(chromium, base_url: str, root: pathlib.Path) -> Audit:
             result.audited += 1
             result.wide_code += [f"{path}: {line}" for line in page.evaluate(WIDE_CODE)]
             result.code_cells += page.evaluate(SHOWN_CODE)
+            result.broken_images += [f"{path}: {src}" for src in page.evaluate(BROKEN_IMAGES)]
+            if at_load:
+                result.solutions[path] = (at_load, page.evaluate(SOLUTIONS_SHOWN))
             for v in others.response["violations"] + contrast.response["violations"]:
                 targets = [" ".join(n["target"]) for n in v["nodes"][:3]]
                 note = " (alt text missing: set it in the figure cell's metadata)" \
@@ -131,6 +188,29 @@ def test_full_edition_has_no_wcag_violations(full_audit):
     assert full_audit.audited >= 20
     assert full_audit.external == [], f"requests leaving the machine: {full_audit.external}"
     assert full_audit.violations == [], "\n".join(full_audit.violations)
+
+
+def check_pages_load(result: Audit, pages: int) -> None:
+    """Every page loaded offline, without console errors, its math typeset and its images."""
+    assert result.audited >= pages
+    assert result.external == [], f"requests leaving the machine: {result.external}"
+    assert result.errors == [], f"console errors: {result.errors[:5]}"
+    assert result.typeset_pages >= pages - 6  # all but the search, index and proof pages
+    assert result.untypeset == [], f"math left untypeset: {result.untypeset[:3]}"
+    assert result.broken_images == [], f"images that did not load: {result.broken_images[:3]}"
+
+
+def test_every_page_of_the_full_edition_loads_offline_typesets_its_math_and_images(
+        full_audit):
+    check_pages_load(full_audit, 20)
+
+
+def test_exercise_solutions_start_collapsed_and_open_on_click(full_audit):
+    pages = {p for p in site_pages(SITE) if "/exercises/" in p}
+    assert len(pages) == 12 and set(full_audit.solutions) == pages
+    for path, (at_load, clicked) in full_audit.solutions.items():
+        assert not any(at_load), f"{path}: a solution is open before any click"
+        assert all(clicked), f"{path}: a solution did not open on click"
 
 
 def test_no_code_cell_of_the_full_edition_scrolls_sideways_at_1280_px(full_audit):

@@ -1,13 +1,14 @@
 """The axe-core audit of ``test_accessibility.py`` on every page of the student edition
-(``make student``): zero WCAG 2 A/AA violations, no request leaving the machine, and no code
-cell that scrolls sideways at 1280 px. In a file of its own, so that the two editions'
+(``make student``): zero WCAG 2 A/AA violations, no request leaving the machine, no console
+error, all math typeset and images loaded, no solution left, and no code cell that scrolls
+sideways at 1280 px. In a file of its own, so that the two editions'
 audits run on the two cores at once."""
 
 from __future__ import annotations
 
 import pytest
 from builtsite import ROOT
-from test_accessibility import Audit, audit
+from test_accessibility import Audit, audit, check_pages_load
 from test_browser import browser  # noqa: F401 (the fixture, reused)
 
 STUDENT = ROOT / "_student" / "_build" / "html"
@@ -27,3 +28,8 @@ def test_student_edition_has_no_wcag_violations(student_audit):
 def test_no_code_cell_of_the_student_edition_scrolls_sideways_at_1280_px(student_audit):
     assert student_audit.code_cells > 2 * student_audit.audited
     assert student_audit.wide_code == [], "\n".join(student_audit.wide_code[:5])
+
+
+def test_every_student_page_loads_offline_typesets_its_math_and_images(student_audit):
+    check_pages_load(student_audit, 20)
+    assert student_audit.solutions == {}, "a solution block in the student edition"

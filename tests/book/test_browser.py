@@ -1,9 +1,10 @@
 """The built book in a real browser (headless Chromium driven by Playwright), offline.
 
-Every chapter page loads with no console error and no request leaving localhost, its math is
-typeset by the MathJax served from the build, every image loads; exercise solutions start
-collapsed and open on click; the search page finds "van der Pol". Screenshots of three pages
-are written to ``_build/screenshots`` for a person to look at.
+The search page finds "van der Pol", and screenshots of three pages are written to
+``_build/screenshots`` for a person to look at. What every page must do in a browser (load
+offline without console errors, typeset its math, load its images, keep its solutions
+collapsed until clicked) is checked during the one visit per page of the accessibility
+audit, ``test_accessibility.py``.
 """
 
 from __future__ import annotations
@@ -11,13 +12,12 @@ from __future__ import annotations
 from urllib.parse import urlparse
 
 import pytest
-from builtsite import SITE, chapter_pages, chromium_path, require
+from builtsite import SITE, chromium_path, require
 
 from bookkit.local_browser import CHROMIUM_ARGS
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 
-PAGES = chapter_pages()
 LOCAL = {"127.0.0.1", "localhost", "::1", ""}
 # page -> what to scroll into view: typeset math and a figure on each
 SCREENSHOTS = {
@@ -80,37 +80,6 @@ def visit(browser, site_url):
     yield open_
     for v in opened:
         v.close()
-
-
-@pytest.mark.parametrize("path", PAGES)
-def test_page_loads_offline_with_typeset_math_and_images(visit, path):
-    v = visit(path)
-    page = v.page
-    n_math = page.locator(".math").count()
-    if n_math:
-        v.typeset()
-        assert page.locator("mjx-container").count() >= n_math
-        raw = page.evaluate("""[...document.querySelectorAll('.math')]
-            .filter(e => !e.querySelector('mjx-container')).map(e => e.textContent)""")
-        assert raw == [], f"math left untypeset: {raw[:3]}"
-    broken = page.evaluate("""[...document.images]
-        .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)""")
-    assert broken == [], f"images that did not load: {broken}"
-    assert v.external == [], f"requests leaving localhost: {v.external}"
-    assert v.errors == [], f"console errors: {v.errors}"
-
-
-@pytest.mark.parametrize("path", [p for p in PAGES if "/exercises/" in p])
-def test_solutions_start_collapsed_and_open_on_click(visit, path):
-    v = visit(path)
-    solutions = v.page.locator(".solution.dropdown")
-    assert solutions.count() >= 1
-    first = solutions.first
-    body = first.locator(":scope > :not(.admonition-title)").first
-    assert not body.is_visible(), "the solution is open before any click"
-    first.locator(":scope > .admonition-title").click()
-    body.wait_for(state="visible", timeout=5000)
-    assert body.is_visible()
 
 
 def test_search_finds_van_der_pol(visit):

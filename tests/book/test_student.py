@@ -264,9 +264,10 @@ def output_texts(folder: Path) -> Iterator[tuple[Path, str]]:
 MARKERS = re.compile(r"\{solution-start\}|\{solution-end\}|[`~:]{3,}\s*\{solution\}")
 
 
-def scan(root: Path, out: Path) -> list[str]:
-    """Every leak of a full-edition solution into the student edition ``out``."""
-    prints = Fingerprints(root)
+def scan(root: Path, out: Path, prints: Fingerprints | None = None) -> list[str]:
+    """Every leak of a full-edition solution into the student edition ``out`` (``prints``:
+    the fingerprints of ``root``, made here if not given)."""
+    prints = prints or Fingerprints(root)
     problems = []
     for path, text in output_texts(out):
         rel = path.relative_to(out)
@@ -599,5 +600,5 @@ def test_student_edition_contains_no_solution():
             found = sum(1 for _, where in prints.hits(text) if where == stem)
             assert found >= 0.5 * own, f"only {found} of {own} fingerprints of {stem} match "\
                                        "its full-edition page: the scanner would miss leaks"
-    problems = scan(ROOT, STUDENT)
+    problems = scan(ROOT, STUDENT, prints)
     assert not problems, f"{len(problems)} leaks, e.g.:\n" + "\n".join(problems[:25])
