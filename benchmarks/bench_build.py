@@ -35,6 +35,7 @@ import tempfile
 import time
 
 from bookkit.page_weight import MB, PAGE_BUDGET, SITE_BUDGET, page_weights, site_bytes
+from bookkit.setup_cell import is_setup_cell
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GOALS = {"clean build": 90.0, "rebuild, nothing changed": 15.0,
@@ -85,9 +86,11 @@ def alone(root: pathlib.Path, n: int = 5) -> list[tuple[str, float]]:
 
 
 def edit_code(path: pathlib.Path) -> None:
-    """Add a comment to the first code cell: the notebook must be executed again."""
+    """Add a comment to the first code cell after the generated setup cell (which must stay
+    as generated, or the hygiene tests of ``make test`` fail): the notebook must be executed
+    again."""
     nb = json.loads(path.read_text())
-    cell = next(c for c in nb["cells"] if c["cell_type"] == "code")
+    cell = next(c for c in nb["cells"] if c["cell_type"] == "code" and not is_setup_cell(c))
     src = cell["source"]
     cell["source"] = ("".join(src) if isinstance(src, list) else src) + "\n# edited by bench"
     path.write_text(json.dumps(nb, indent=1) + "\n")

@@ -162,6 +162,7 @@ def test_every_chapter_has_its_figures_as_images(edition):
 
 def code_text(edition: str) -> str:
     """The printed code: the text of every ``<pre>`` of the single page, squashed."""
+    pdf_pages(edition)  # requires the PDF (and with it the single page)
     single = (EDITIONS[edition] / "_build" / "singlehtml" / "index.html").read_text("utf-8")
     blocks = re.findall(r"<pre[^>]*>(.*?)</pre>", single, re.S)
     return squash(" ".join(html_lib.unescape(re.sub(r"<[^>]+>", "", b)) for b in blocks))
