@@ -52,13 +52,18 @@ def apply_limits(memory_mb: int, cpu_seconds: int) -> None:
     resource.setrlimit(resource.RLIMIT_FSIZE, (FILE_LIMIT, FILE_LIMIT))
 
 
-def main(argv: list[str]) -> None:
-    """Apply the limits named by ``argv[1:3]``, then start the kernel with ``argv[3:]``."""
-    apply_limits(int(argv[1]), int(argv[2]))
-    sys.argv = ["ipykernel_launcher", *argv[3:]]
+def launch(memory_mb: int, cpu_seconds: int, args: list[str]) -> None:
+    """Set this process's limits, then become the kernel that ipykernel's ``args`` describe."""
+    apply_limits(memory_mb, cpu_seconds)
+    sys.argv = ["ipykernel_launcher", *args]
     from ipykernel import kernelapp
 
     kernelapp.launch_new_instance()
+
+
+def main(argv: list[str]) -> None:
+    """Apply the limits named by ``argv[1:3]``, then start the kernel with ``argv[3:]``."""
+    launch(int(argv[1]), int(argv[2]), argv[3:])
 
 
 def _kernel(request: dict) -> None:
@@ -73,13 +78,9 @@ def _kernel(request: dict) -> None:
         os.environ.clear()
         os.environ.update(request["env"])
         tempfile.tempdir = None  # found again from TMPDIR
-        apply_limits(int(request["memory_mb"]), int(request["cpu_seconds"]))
         # the server is the parent to watch: ipykernel ends the kernel when it is gone
-        sys.argv = ["ipykernel_launcher", f"--IPKernelApp.parent_handle={os.getppid()}",
-                    "-f", request["connection_file"]]
-        from ipykernel import kernelapp
-
-        kernelapp.launch_new_instance()
+        launch(int(request["memory_mb"]), int(request["cpu_seconds"]),
+               [f"--IPKernelApp.parent_handle={os.getppid()}", "-f", request["connection_file"]])
     except BaseException:  # the kernel did not start: say why, on the grader's stderr
         traceback.print_exc()
     finally:
