@@ -14,16 +14,17 @@ JOBS ?= 2
 
 venv: $(STAMP)
 
-# The requirements are installed by uv, the installer pinned here: it resolves and unpacks
-# them in parallel and leaves byte-compiling to the first import (10 s with its cache,
-# where pip took 78 s, 30 of them compiling every module of every package).
+# The requirements are installed by uv, the installer pinned here: it resolves, unpacks and
+# byte-compiles them in parallel (19 s with its cache, where pip took 78 s). Compiled at
+# install, since a process run with PYTHONDONTWRITEBYTECODE (as CI's are) would otherwise
+# compile every module it imports, each time.
 UV := uv==0.13.15
 
 $(STAMP): requirements.txt pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) (set PYTHON=...)"; exit 1; }
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet $(UV)
-	$(VENV)/bin/uv pip install --quiet --python $(PY) -r requirements.txt
+	$(VENV)/bin/uv pip install --quiet --compile-bytecode --python $(PY) -r requirements.txt
 	touch $(STAMP)
 
 # the notebooks are executed two at a time into _build/.jupyter_cache (bookkit.execute),
