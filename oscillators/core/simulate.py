@@ -53,10 +53,15 @@ def _times(t_start: float, t_end: float, t_eval: Any, n_points: int | None) -> A
 
 # -- the stacked right-hand side ---------------------------------------------------------------
 def _stacked_rhs(system: System, n: int) -> Callable[[float, Array], Array]:
+    accel = system.accel
+
     def rhs(t: float, y: Array) -> Array:
-        x, v = y[:n], y[n:]
-        a = np.asarray(system.accel(x, v), dtype=float)
-        return np.concatenate([v, np.broadcast_to(a, x.shape)])
+        # (v, accel) written into a new array: the assignment broadcasts a scalar
+        # acceleration, and is much cheaper than concatenate(broadcast_to(...)) per call
+        out = np.empty(2 * n)
+        out[:n] = y[n:]
+        out[n:] = accel(y[:n], y[n:])
+        return out
 
     return rhs
 
@@ -100,7 +105,7 @@ def _event_fns(evs: list[Event], n: int, single: bool) -> list[Callable]:
             fns.append(fn)
 
     def blowup(t: float, y: Array) -> float:
-        big = np.max(np.abs(y))
+        big = np.abs(y).max()  # the method: np.max's dispatch costs more than the maximum
         return BLOWUP - big if np.isfinite(big) else -1.0
 
     blowup.terminal = True  # type: ignore[attr-defined]

@@ -26,7 +26,13 @@ Array = np.ndarray
 # -- helpers ----------------------------------------------------------------------------
 def zeros_of(*args: Any) -> Array | float:
     """Zeros of the broadcast shape of ``args`` (a float for scalar input)."""
-    shape = np.broadcast(*[np.asarray(a) for a in args]).shape
+    first = args[0]
+    if isinstance(first, np.ndarray) and all(
+        isinstance(a, np.ndarray) and a.shape == first.shape for a in args
+    ):  # arrays of one shape, as the integrators pass: no broadcasting to work out
+        shape = first.shape
+    else:
+        shape = np.broadcast(*[np.asarray(a) for a in args]).shape
     return 0.0 if shape == () else np.zeros(shape)
 
 

@@ -102,7 +102,10 @@ class SmoothModel:
 
         def call(x: Array, v: Array) -> Array:
             x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)
-            return np.asarray(fn(x, v, *args), dtype=float) + _zeros(x, v)
+            out = np.asarray(fn(x, v, *args), dtype=float)
+            if out.shape == x.shape == v.shape:  # the integrators' case: nothing to broadcast
+                return out + 0.0  # a new array, as out + _zeros(x, v) is
+            return out + _zeros(x, v)
 
         return call
 
