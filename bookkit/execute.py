@@ -10,20 +10,35 @@ with its traceback.
 The cache is keyed on the notebooks' code. Their results also depend on the package, so the
 cache is emptied whenever the source changed (:func:`bookkit.cache.fresh_cache`); on a clean
 clone (CI) every notebook is executed.
+
+Two things keep that fast. Each worker takes one notebook at a time, the next one as soon as
+it is free (jupyter-cache's own ``local-parallel`` hands out notebooks two by two, in the
+order of the table of contents, so one worker could be left alone with the last two). And
+the bytecode of :mod:`oscillators` and :mod:`bookkit` is written once before the kernels
+start (:func:`compile_packages`): where writing bytecode is off
+(``PYTHONDONTWRITEBYTECODE``), every kernel would otherwise compile their 120 modules
+again, some 0.4 s each.
 """
 
 from __future__ import annotations
 
 import argparse
+import compileall
+import logging
+import multiprocessing
+import os
 import pathlib
 import sys
 import time
+from typing import Any
 
 import yaml
 
+import bookkit
+import oscillators
 from bookkit.cache import copy_executions, fresh_cache
 
-__all__ = ["execute", "toc_notebooks"]
+__all__ = ["compile_packages", "execute", "toc_notebooks"]
 
 
 def toc_notebooks(root: str | pathlib.Path) -> list[pathlib.Path]:
@@ -105,14 +120,60 @@ def execute(root: str | pathlib.Path = ".", *, cache: str = "_build/.jupyter_cac
     for path in notebooks:
         jc.add_nb_to_project(str(path))
     start = time.perf_counter()
-    result = load_executor("local-parallel", cache=jc).run_and_cache(
-        timeout=timeout, allow_errors=False)
+    compile_packages()
+    result = _run_one_at_a_time(load_executor("local-parallel", cache=jc), timeout)
     elapsed = time.perf_counter() - start
     print(f"execute: {len(result.succeeded)} executed, {len(result.errored)} failed, "
           f"{len(result.excepted)} crashed, in {elapsed:.1f} s (the rest were cached)")
     for uri in result.errored + result.excepted:
         print(f"execute: FAILED {uri} (the build will run it again and show the error)")
     return len(result.errored) + len(result.excepted)
+
+
+def compile_packages() -> list[pathlib.Path]:
+    """Write the bytecode of :mod:`oscillators` and :mod:`bookkit` into their ``__pycache__``.
+
+    Python reads bytecode even where it writes none (``PYTHONDONTWRITEBYTECODE``, ``-B``),
+    so the kernels of the book, its tests and Sphinx then import the two packages without
+    compiling their source. Up-to-date bytecode is left as it is.
+
+    Returns
+    -------
+    list of Path
+        The folders of the two packages.
+
+    Examples
+    --------
+    >>> [p.name for p in compile_packages()]
+    ['oscillators', 'bookkit']
+    """
+    roots = [pathlib.Path(p.__file__).resolve().parent for p in (oscillators, bookkit)]
+    for root in roots:
+        compileall.compile_dir(root, quiet=1)
+    return roots
+
+
+def _run_one_at_a_time(executor: Any, timeout: int) -> Any:
+    """``executor.run_and_cache()`` of jupyter-cache's ``local-parallel``, with each worker
+    given one notebook at a time (``chunksize=1``) instead of ``Pool.map``'s chunks."""
+    from jupyter_cache.executors.base import ExecutorRunResult
+    from jupyter_cache.executors.basic import (
+        REPORT_LEVEL,
+        ExecutionWorkerLocalMProc,
+        ProcessData,
+    )
+
+    records = executor.get_records(clear_tracebacks=True)
+    executor.logger.info(f"Executing {len(records)} notebook(s) over pool of "
+                         f"{os.cpu_count()} processors")
+    level = executor.logger.level
+    multiprocessing.log_to_stderr(REPORT_LEVEL if level == logging.INFO else level)
+    work = [ProcessData(r.pk, r.uri, executor.cache, timeout, False) for r in records]
+    with multiprocessing.Pool() as pool:
+        results = list(pool.imap(ExecutionWorkerLocalMProc(), work, chunksize=1))
+    return ExecutorRunResult(succeeded=[uri for code, uri in results if code == 0],
+                             excepted=[uri for code, uri in results if code == 1],
+                             errored=[uri for code, uri in results if code == 2])
 
 
 def main(argv: list[str] | None = None) -> int:
