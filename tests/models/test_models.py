@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import cache
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -15,32 +18,39 @@ FAST = settings(max_examples=25, deadline=None)
 coord = st.floats(-2.0, 2.0)
 
 
-def all_models() -> list[osc.System]:
-    """One instance of every factory (both sympy and callable forms where they exist)."""
-    return [
-        osc.harmonic(),
-        osc.duffing(0.7),
-        osc.duffing(-0.3),
-        osc.quadratic(0.1),
-        osc.pendulum(1.3),
-        osc.damped_pendulum(0.2),
-        osc.rotating_hoop(2.0),
-        osc.point_on_curve(sp.cosh(X) - 1),
-        osc.linear_damped(0.4),
-        osc.turbulent(0.5),
-        osc.turbulent(0.5, 1 - sp.cos(X)),
-        osc.van_der_pol(3.0),
-        osc.rayleigh(0.5),
-        osc.lienard_system(X**2 - 1, X + X**3),
-        osc.weakly_nonlinear((1 - X**4) * V, 0.1),
-    ]
+#: One instance of every factory (both sympy and callable forms where they exist), by the
+#: call that makes it. They are made when a test first asks for one (:func:`model`), not
+#: when the file is collected: each pytest worker collects every file, and the symbolic
+#: Jacobian of ``point_on_curve`` takes a second to simplify.
+MODELS: dict[str, Callable[[], osc.System]] = {
+    "harmonic()": lambda: osc.harmonic(),
+    "duffing(0.7)": lambda: osc.duffing(0.7),
+    "duffing(-0.3)": lambda: osc.duffing(-0.3),
+    "quadratic(0.1)": lambda: osc.quadratic(0.1),
+    "pendulum(1.3)": lambda: osc.pendulum(1.3),
+    "damped_pendulum(0.2)": lambda: osc.damped_pendulum(0.2),
+    "rotating_hoop(2.0)": lambda: osc.rotating_hoop(2.0),
+    "point_on_curve(cosh(x) - 1)": lambda: osc.point_on_curve(sp.cosh(X) - 1),
+    "linear_damped(0.4)": lambda: osc.linear_damped(0.4),
+    "turbulent(0.5)": lambda: osc.turbulent(0.5),
+    "turbulent(0.5, 1 - cos(x))": lambda: osc.turbulent(0.5, 1 - sp.cos(X)),
+    "van_der_pol(3.0)": lambda: osc.van_der_pol(3.0),
+    "rayleigh(0.5)": lambda: osc.rayleigh(0.5),
+    "lienard_system(x**2 - 1, x + x**3)": lambda: osc.lienard_system(X**2 - 1, X + X**3),
+    "weakly_nonlinear((1 - x**4)*v, 0.1)": lambda: osc.weakly_nonlinear((1 - X**4) * V, 0.1),
+}
 
 
-IDS = [f"{s.name}-{i}" for i, s in enumerate(all_models())]
+@cache
+def model(call: str) -> osc.System:
+    """The system made by ``call``, a key of :data:`MODELS`, :data:`CONSERVATIVE` or
+    :data:`ODD` (the same call is the same system in each), made once."""
+    return {**MODELS, **CONSERVATIVE, **ODD}[call]()
 
 
-@pytest.mark.parametrize("system", all_models(), ids=IDS)
-def test_accel_is_vectorised(system: osc.System) -> None:
+@pytest.mark.parametrize("call", MODELS)
+def test_accel_is_vectorised(call: str) -> None:
+    system = model(call)
     x = np.linspace(-1, 1, 12).reshape(3, 4)
     v = np.linspace(-0.5, 0.7, 12).reshape(3, 4)
     a = system.accel(x, v)
@@ -52,8 +62,9 @@ def test_accel_is_vectorised(system: osc.System) -> None:
         assert np.shape(dfdx) == (3, 4) and np.shape(dfdv) == (3, 4)
 
 
-@pytest.mark.parametrize("system", all_models(), ids=IDS)
-def test_jacobian_matches_finite_differences(system: osc.System) -> None:
+@pytest.mark.parametrize("call", MODELS)
+def test_jacobian_matches_finite_differences(call: str) -> None:
+    system = model(call)
     assert system.jac is not None
     x, v, h = np.array([-0.8, 0.3, 1.1]), np.array([0.4, -0.9, 0.2]), 1e-6
     dfdx, dfdv = system.jac(x, v)
@@ -63,26 +74,24 @@ def test_jacobian_matches_finite_differences(system: osc.System) -> None:
     np.testing.assert_allclose(dfdv, fd_v, atol=1e-7)
 
 
-CONSERVATIVE = [
-    osc.harmonic(),
-    osc.duffing(0.7),
-    osc.duffing(-0.3),
-    osc.quadratic(0.1),
-    osc.pendulum(1.3),
-    osc.rotating_hoop(2.0),
-    osc.point_on_curve(sp.cosh(X) - 1),
-    osc.point_on_curve(X**4 / 4 - X**2 / 2, g=9.81),
-]
+CONSERVATIVE: dict[str, Callable[[], osc.System]] = {
+    **{call: MODELS[call] for call in ("harmonic()", "duffing(0.7)", "duffing(-0.3)",
+                                       "quadratic(0.1)", "pendulum(1.3)", "rotating_hoop(2.0)",
+                                       "point_on_curve(cosh(x) - 1)")},
+    "point_on_curve(x**4/4 - x**2/2, g=9.81)":
+        lambda: osc.point_on_curve(X**4 / 4 - X**2 / 2, g=9.81),
+}
 
 
-@pytest.mark.parametrize("system", CONSERVATIVE, ids=lambda s: s.name)
+@pytest.mark.parametrize("call", CONSERVATIVE)
 @FAST
 @given(x=coord, v=coord)
 @example(x=-2.0, v=-2.0)
 @example(x=2.0, v=2.0)
 @example(x=-2.0, v=2.0)
 @example(x=2.0, v=-2.0)
-def test_energy_is_a_first_integral(system: osc.System, x: float, v: float) -> None:
+def test_energy_is_a_first_integral(call: str, x: float, v: float) -> None:
+    system = model(call)
     # dE/dt = E_x * v + E_v * accel must vanish (finite-difference gradient of E)
     h = 1e-6
     ex = (system.energy(x + h, v) - system.energy(x - h, v)) / (2 * h)
@@ -117,26 +126,27 @@ def test_damped_pendulum_dissipation(x: float, v: float, delta: float) -> None:
     assert rate == pytest.approx(-2 * delta * v * v, abs=1e-12)
 
 
-ODD = [
-    osc.duffing(0.5),
-    osc.duffing(-0.2),
-    osc.pendulum(),
-    osc.damped_pendulum(0.3),
-    osc.van_der_pol(2.0),
-    osc.rayleigh(0.4),
-    osc.rotating_hoop(1.5),
-    osc.turbulent(0.7),
-]
+ODD: dict[str, Callable[[], osc.System]] = {
+    "duffing(0.5)": lambda: osc.duffing(0.5),
+    "duffing(-0.2)": lambda: osc.duffing(-0.2),
+    "pendulum()": lambda: osc.pendulum(),
+    "damped_pendulum(0.3)": lambda: osc.damped_pendulum(0.3),
+    "van_der_pol(2.0)": lambda: osc.van_der_pol(2.0),
+    "rayleigh(0.4)": lambda: osc.rayleigh(0.4),
+    "rotating_hoop(1.5)": lambda: osc.rotating_hoop(1.5),
+    "turbulent(0.7)": lambda: osc.turbulent(0.7),
+}
 
 
-@pytest.mark.parametrize("system", ODD, ids=lambda s: s.name)
+@pytest.mark.parametrize("call", ODD)
 @FAST
 @given(x=coord, v=coord)
 @example(x=-2.0, v=-2.0)
 @example(x=2.0, v=2.0)
 @example(x=-2.0, v=2.0)
 @example(x=2.0, v=-2.0)
-def test_odd_systems_are_symmetric(system: osc.System, x: float, v: float) -> None:
+def test_odd_systems_are_symmetric(call: str, x: float, v: float) -> None:
+    system = model(call)
     assert system.accel(-x, -v) == pytest.approx(-system.accel(x, v), abs=1e-14)
 
 
