@@ -28,8 +28,13 @@ def ex512():
 def _numerical_period(mu: float, phi, Phi, estimate: float) -> float:
     """Period of x'' + x + mu phi(x) x' = 0 on its cycle, in Lienard coordinates.
 
-    x' = mu (y - Phi(x)), y' = -x/mu, Radau with the analytic Jacobian; the period is the
-    time between upward crossings of x = 0 after the first (transient) one.
+    x' = mu (y - Phi(x)), y' = -x/mu, LSODA (it switches to BDF on the stiff stretches)
+    with the analytic Jacobian at rtol 1e-10; the period is the time between upward
+    crossings of x = 0 after the first (transient) one. For both equations of this file at
+    mu = 10 and 1000 (and van der Pol at 100) it agrees with Radau at the same tolerances
+    to 4e-9 relative (at mu = 1000 to 5e-10, where the bound checked is 1e-5); Radau at
+    rtol 1e-8, the former reference here, is within 2e-11 of Radau at 1e-10. LSODA takes an
+    eighth of Radau's time.
     """
 
     def rhs(t, s):
@@ -46,11 +51,11 @@ def _numerical_period(mu: float, phi, Phi, estimate: float) -> float:
         rhs,
         (0, 4.5 * estimate),
         [2.0, 0.0],
-        method="Radau",
+        method="LSODA",
         jac=jac,
         events=upward,
-        rtol=1e-8,
-        atol=1e-10,
+        rtol=1e-10,
+        atol=1e-12,
     )
     crossings = sol.t_events[0]
     assert len(crossings) >= 3
