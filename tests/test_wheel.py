@@ -1,6 +1,7 @@
 """The wheel built from pyproject.toml holds every subpackage and imports in a clean venv.
 
-The wheel is built as the book build builds the one it ships (:func:`bookkit.wheel.build_wheel`,
+The wheel is the one the book build ships (:func:`bookkit.wheel.cached_wheel`: after
+``make book`` the build's own wheel of the current sources, otherwise built as it builds it,
 from a copy of the sources, so the work tree gets no ``build/``), then
 unpacked into a new virtual environment that has no ``oscillators`` of its own and sees the
 project's third-party packages (numpy, scipy, ...) only through a path entry: exactly what
@@ -17,7 +18,7 @@ import zipfile
 
 import pytest
 
-from bookkit.wheel import PACKAGES, build_wheel
+from bookkit.wheel import PACKAGES, cached_wheel
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
@@ -28,8 +29,8 @@ def _subpackages() -> set[str]:
 
 
 @pytest.fixture(scope="module")
-def wheel(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
-    built = build_wheel(ROOT, tmp_path_factory.mktemp("dist"))  # the one the site ships
+def wheel() -> pathlib.Path:
+    built = cached_wheel(ROOT)  # the one the site ships
     assert built.name.startswith("oscillators-")
     return built
 
