@@ -264,6 +264,9 @@ def test_right_answers_are_accepted(case):
         assert result.status == "correct" and result.hint == ""
 
 
+# Every answer of the next three tests is also checked for a leak of the reference
+# (``assert_no_leak``, defined with the leak detector below), on the same result, so that
+# each checker runs each answer once.
 @pytest.mark.parametrize("case", CASES, ids=IDS)
 def test_wrong_answers_are_rejected_with_a_hint(case):
     for answer in case.wrong:
@@ -271,6 +274,7 @@ def test_wrong_answers_are_rejected_with_a_hint(case):
         assert not result.correct, (answer, result)
         assert result.status == "wrong", (answer, result)
         assert result.hint, (answer, result)
+        assert_no_leak(case, answer, result)
 
 
 MALFORMED = ["2*", "(", "1 +* 2", "3 4", "[1, 2", "1,,2", "eps a", "sin", "@", "\x00"]
@@ -283,6 +287,7 @@ def test_malformed_answers_are_unreadable(case):
         assert result.status == "unreadable", (answer, result)
         assert result.message.startswith("Could not read your answer"), result
         assert not result.correct
+        assert_no_leak(case, answer, result)
 
 
 def hostile_inputs(tmp_path) -> list[Any]:
@@ -343,6 +348,7 @@ def test_hostile_answers_are_refused_and_never_run(case, tmp_path):
         if isinstance(answer, str):
             assert result.status == "unreadable", (answer, result)
             assert "Could not read your answer" in result.message
+        assert_no_leak(case, answer, result)
     assert not (tmp_path / "executed").exists()
 
 
@@ -408,17 +414,28 @@ def leaked(result: check.CheckResult, refs: list[Any],
             if p.search(text) or (len(p.pattern) > 6 and p.search(squeezed))]
 
 
+_PATTERNS: dict[str, list[re.Pattern]] = {}
+
+
+def assert_no_leak(case: Case, answer: Any, result: check.CheckResult) -> None:
+    """A result that is not "correct" shows none of the case's references (patterns made
+    once per case)."""
+    if result.correct:
+        return
+    patterns = _PATTERNS.get(str(case))
+    if patterns is None:
+        patterns = _PATTERNS[str(case)] = [p for ref in case.refs
+                                           for p in forbidden_patterns(ref)]
+    hits = leaked(result, case.refs, patterns)
+    assert not hits, (answer, result, hits)
+
+
 @pytest.mark.parametrize("case", CASES, ids=IDS)
-def test_wrong_or_unreadable_answers_never_reveal_the_reference(case, tmp_path):
-    inputs = [*case.wrong, *MALFORMED, *hostile_inputs(tmp_path), None, 123456.789,
-              "12345.678", [123.0, 456.0], "q + w"]
-    patterns = [p for ref in case.refs for p in forbidden_patterns(ref)]
-    for answer in inputs:
-        result = case.fn(answer, **case.params)
-        if result.correct:
-            continue
-        hits = leaked(result, case.refs, patterns)
-        assert not hits, (answer, result, hits)
+def test_wrong_or_unreadable_answers_never_reveal_the_reference(case):
+    # the wrong, malformed and hostile answers are checked for leaks by their own tests
+    # above (on the result those tests get); here the answers only this test gives
+    for answer in [None, 123456.789, "12345.678", [123.0, 456.0], "q + w"]:
+        assert_no_leak(case, answer, case.fn(answer, **case.params))
 
 
 def test_the_leak_detector_detects_leaks():
