@@ -201,6 +201,9 @@ def _simulate_turning(x0, c, dU, n, t_end=400.0):
     def turn(t, y):
         return y[1]
 
+    # the run ends at the n-th turning point after the start (the start, at v = 0, is
+    # one event of its own), not at t_end: the same steps, and the same points, up to it
+    turn.terminal = n + 1
     sol = solve_ivp(rhs, (0, t_end), [x0, 0.0], events=turn, method="DOP853",
                     rtol=1e-12, atol=1e-14)
     xs = sol.y_events[0][:, 0]
