@@ -13,6 +13,8 @@ Admissible are: 0, a negative number and 1e300 where they are values of the para
 (zero damping, a negative coefficient, a large but meaningful number; results must still
 be finite), and the few other cases of :data:`ADMISSIBLE`, each with its reason. The
 checkers' answers have their own sweep: a checker never raises because of an answer.
+One test per function runs all of its cases and lists every case that fails (as one test
+item per case, pytest's own bookkeeping of the 3,671 items cost more than the calls).
 ``python tests/sweep_cases.py [name ...]`` prints every outcome with its time.
 """
 
@@ -76,36 +78,60 @@ def _invoke(name: str, kwargs: dict) -> tuple:
     return sc.call_limited(fn, kwargs)
 
 
-@pytest.mark.parametrize(("name", "param", "bad"), sc.cases(),
-                         ids=[f"{n}-{p}-{b}" for n, p, b in sc.cases()])
-def test_bad_value_is_refused_by_name_or_gives_a_finite_result(name: str, param: str,
-                                                                bad: str) -> None:
+def _refusal_or_finite(name: str, param: str, bad: str) -> str | None:
+    """What is wrong with the call of ``name`` with ``param`` = the bad value, or None."""
     kwargs = sc.base(name, param)
     kwargs[param] = sc.BAD[bad]
     result, exc, _ = _invoke(name, kwargs)
     if isinstance(exc, sc.Hang):
-        pytest.fail(f"{name}({param}={bad}) did not return within {sc.TIME_LIMIT} s")
+        return f"{name}({param}={bad}) did not return within {sc.TIME_LIMIT} s"
     if exc is None:
         admissible = (bad in SOFT or (name, param, bad) in ADMISSIBLE
                       or (bad == "None" and _default_is_none(name, param)))
-        assert admissible, f"{name}({param}={bad}) was accepted, not refused"
+        if not admissible:
+            return f"{name}({param}={bad}) was accepted, not refused"
         where = sc.non_finite(result)
-        assert where is None, f"{name}({param}={bad}) gave a non-finite result: {where}"
-        return
-    assert isinstance(exc, (ValueError, TypeError)), (
-        f"{name}({param}={bad}) raised {type(exc).__name__}: {exc}")
+        if where is not None:
+            return f"{name}({param}={bad}) gave a non-finite result: {where}"
+        return None
+    if not isinstance(exc, (ValueError, TypeError)):
+        return f"{name}({param}={bad}) raised {type(exc).__name__}: {exc}"
     named = NAMED_OTHERWISE.get((name, param, bad), param)
-    assert named in str(exc), f"{name}({param}={bad}): the message does not name it: {exc}"
+    if named not in str(exc):
+        return f"{name}({param}={bad}): the message does not name it: {exc}"
+    return None
 
 
-@pytest.mark.parametrize(("name", "bad"), sc.answer_cases(),
-                         ids=[f"{n}-{b}" for n, b in sc.answer_cases()])
-def test_a_checker_never_raises_because_of_an_answer(name: str, bad: str) -> None:
+#: The cases (parameter, bad value) of each function.
+BY_FUNCTION: dict[str, list[tuple[str, str]]] = {}
+for _name, _param, _bad in sc.cases():
+    BY_FUNCTION.setdefault(_name, []).append((_param, _bad))
+
+
+@pytest.mark.parametrize("name", BY_FUNCTION)
+def test_bad_value_is_refused_by_name_or_gives_a_finite_result(name: str) -> None:
+    failures = [f for param, bad in BY_FUNCTION[name]
+                if (f := _refusal_or_finite(name, param, bad)) is not None]
+    assert not failures, "\n".join(failures)
+
+
+def _answer_problem(name: str, bad: str) -> str | None:
+    """What is wrong with the checker ``name``'s result for the bad answer, or None."""
     result, exc, _ = sc.call_limited(FUNCTIONS[name], {"answer": sc.BAD_ANSWERS[bad]})
-    assert exc is None, f"{name}(answer={bad}) raised {type(exc).__name__}: {exc}"
-    assert isinstance(result, check.CheckResult)
-    assert result.status in ("correct", "wrong", "unreadable", "no answer")
-    assert result.message
+    if exc is not None:
+        return f"{name}(answer={bad}) raised {type(exc).__name__}: {exc}"
+    if not (isinstance(result, check.CheckResult)
+            and result.status in ("correct", "wrong", "unreadable", "no answer")
+            and result.message):
+        return f"{name}(answer={bad}) gave {result!r}"
+    return None
+
+
+@pytest.mark.parametrize("name", sorted({n for n, _ in sc.answer_cases()}))
+def test_a_checker_never_raises_because_of_an_answer(name: str) -> None:
+    failures = [f for n, bad in sc.answer_cases() if n == name
+                if (f := _answer_problem(name, bad)) is not None]
+    assert not failures, "\n".join(failures)
 
 
 def test_the_sweep_covers_every_public_function() -> None:
