@@ -12,9 +12,11 @@ editions and in the PDF; before the cells were split they made 46 % (counted thi
 from __future__ import annotations
 
 import pathlib
+from typing import Any
 
 import pytest
 from bs4 import BeautifulSoup
+from bs4.filter import ElementFilter
 from builtsite import ROOT, chapter_pages, require, require_site, require_student_site
 
 from bookkit import notebooks as nbf
@@ -45,9 +47,25 @@ def test_tagged_cells_only_register_checks_and_still_run(path):
             assert not _only_registers(cell), nbf.cell_source(cell)[:200]
 
 
+class _CellInputsAndToggles(ElementFilter):
+    """Builds only the ``details`` toggles and the ``div.cell_input`` blocks (with all
+    they hold) of a page: what :func:`_cell_inputs` reads, a third less work than the
+    whole tree of the 34 pages. A block inside a toggle is built as part of the toggle,
+    so its ``details`` parents are all there."""
+
+    def allow_tag_creation(self, nsprefix: str | None, name: str, attrs: Any) -> bool:
+        classes = (attrs or {}).get("class") or ""
+        classes = classes.split() if isinstance(classes, str) else classes
+        return name == "details" or (name == "div" and "cell_input" in classes)
+
+    def allow_string_creation(self, string: str) -> bool:
+        return False  # text outside them
+
+
 def _cell_inputs(page: pathlib.Path) -> list[tuple[str, bool]]:
     """(source, collapsed) of every code cell's input on a built page."""
-    soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
+    soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser",
+                         parse_only=_CellInputsAndToggles())
     out = []
     for block in soup.select("div.cell_input"):
         pre = block.find("pre")
