@@ -9,20 +9,41 @@ shows, and an exercise title reads "Exercise 5.N" once, N being the page's exerc
 from __future__ import annotations
 
 import re
+from typing import Any
 
 import pytest
 from bs4 import BeautifulSoup
+from bs4.filter import ElementFilter
 from builtsite import ROOT, SITE, chapter_pages, require
 
 EDITIONS = {"full": SITE, "student": ROOT / "_student" / "_build" / "html"}
 FIG_NUMBER = re.compile(r"\b(?:Textbook |Companion )?Fig(?:ure)?\.?\s*\d+(?:\.\d+)?")
 
 
+class _Numbered(ElementFilter):
+    """Builds only what the tests below select, with all it holds: figures, internal
+    references (``a.reference.internal``), exercises (``div[id^='ex-5-']``) and solutions
+    (``.solution``); the pages' other tags and text are parsed but not built, which takes
+    half the time of the whole tree."""
+
+    def allow_tag_creation(self, nsprefix: str | None, name: str, attrs: Any) -> bool:
+        attrs = attrs or {}
+        classes = attrs.get("class") or ""
+        classes = set(classes.split() if isinstance(classes, str) else classes)
+        return (name == "figure" or "solution" in classes
+                or (name == "a" and {"reference", "internal"} <= classes)
+                or (name == "div" and str(attrs.get("id", "")).startswith("ex-5-")))
+
+    def allow_string_creation(self, string: str) -> bool:
+        return False  # text outside them
+
+
 @pytest.fixture(scope="module", params=sorted(EDITIONS))
 def pages(request):
     root = EDITIONS[request.param]
     require((root / "index.html").exists(), f"no {request.param} edition built in {root}")
-    return {p: BeautifulSoup((root / p).read_text(encoding="utf-8"), "html.parser")
+    return {p: BeautifulSoup((root / p).read_text(encoding="utf-8"), "html.parser",
+                             parse_only=_Numbered())
             for p in chapter_pages() if (root / p).exists()}
 
 
