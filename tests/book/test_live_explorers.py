@@ -10,7 +10,9 @@ and worked as a reader would:
 
 - trajectories from ten random parameter values and starts agree with ``osc.simulate``
   within 1e-6 of the trajectory's size (its largest ``|x|`` or ``|x'|``) at sampled times,
-  integrated in ``page.evaluate`` and compared here;
+  integrated in ``page.evaluate`` and compared here (where the relaxation oscillator is
+  stiff, the engine's Radau in its own Liénard coordinates stands for ``osc.simulate``:
+  :func:`_stiff_reference`);
 - the overlay it compares with (the Lindstedt–Poincaré series, the averaged envelope, the
   modified potential, the relaxation limit's curve ``Phi`` and periods), computed in the
   browser, agrees with the package's;
@@ -25,10 +27,15 @@ and worked as a reader would:
 On the first of these pages ``dopri.js`` is also held to ``solve_ivp`` directly, on a
 three-dimensional system with an event, and on the first page with a stiff explorer
 ``rosenbrock.js`` to ``solve_ivp(method="Radau")`` on Robertson's stiff chemical kinetics.
+
+The two pages with the stiff relaxation explorer are checked in
+``test_live_explorers_stiff.py`` (the same :func:`check_live_page`), so that under
+``pytest -n 2 --dist loadfile`` the two halves run on the two workers at once.
 """
 
 from __future__ import annotations
 
+import functools
 import json
 import re
 from dataclasses import dataclass
@@ -37,8 +44,10 @@ import numpy as np
 import pytest
 import sympy as sp
 from builtsite import ROOT, chapter_pages, require_site
+from scipy.integrate import solve_ivp
 
 import oscillators as osc
+from oscillators.analysis.cycles.flow import LienardCoordinates, lienard_form
 
 pytest.importorskip("playwright.sync_api")
 axe_api = pytest.importorskip("axe_playwright_python.sync_playwright")
@@ -63,10 +72,15 @@ def _twins(page: str) -> list[str]:
 
 _X = sp.Symbol("x")
 
+#: the package's symbolic analyses, done once per model rather than once per random case
+#: (pure functions of the model's formula, which the spec carries as a string)
+_averaging = functools.lru_cache(maxsize=None)(osc.averaging)
+_relaxation = functools.lru_cache(maxsize=None)(osc.relaxation)
+
 
 def _envelope(p: dict, spec: dict):
     (overlay,) = spec["overlays"]
-    return osc.weakly_nonlinear(osc.averaging(overlay["f"]).f, p["eps"])
+    return osc.weakly_nonlinear(_averaging(overlay["f"]).f, p["eps"])
 
 
 #: the Python system each live explorer integrates, from the slider values (and its spec)
@@ -80,7 +94,8 @@ SYSTEMS = {
     "turbulent": lambda p, spec: osc.turbulent(
         p["alpha"] / 2, _X**2 / 2 if p["potential"] == "linear" else 1 - sp.cos(_X)),
     "stick_slip": lambda p, spec: osc.stick_slip(p["v0"], p["delta"]),
-    "relaxation": lambda p, spec: osc.relaxation_system(spec["model"]["phi"], p["mu"]),
+    "relaxation": lambda p, spec: osc.relaxation_system(_relaxation(spec["model"]["phi"]),
+                                                        p["mu"]),
 }
 
 
@@ -95,7 +110,7 @@ class Reference:
 
 def _lienard(spec: dict, mu: float):
     """``Phi`` of a Liénard explorer and its map (x, w) <-> (x, x')."""
-    big_phi = sp.lambdify(_X, osc.relaxation(spec["model"]["phi"]).fast_integral, "numpy")
+    big_phi = sp.lambdify(_X, _relaxation(spec["model"]["phi"]).fast_integral, "numpy")
     return (lambda x, w: mu * (w - big_phi(x))), (lambda x, v: v / mu + big_phi(x))
 
 LIVE_PAGES = sorted(page for page in chapter_pages()
@@ -123,26 +138,60 @@ def _random_cases(spec: dict, rng: np.random.Generator) -> list[dict]:
     return cases
 
 
+#: the stiff reference's tolerance: ten times tighter than the browser's (1e-9), so that
+#: its own error (about 1e-11 of the size, see test_live_explorers_stiff.py) is far below
+#: the 1e-6 the comparison allows
+STIFF_RTOL = 1e-10
+
+
+def _stiff_reference(system, spec: dict, case: dict, ts: np.ndarray) -> Reference:
+    """The relaxation oscillator ``system`` from the browser's start ``(x, w)``, integrated
+    by Radau in the Python engine's Liénard coordinates.
+
+    The coordinates are the engine's own (:class:`LienardCoordinates`, as
+    ``osc.limit_cycle`` uses them for stiff Liénard systems): ``(x, W = x' + F(x))``, where
+    ``F`` is integrated by numpy from the damping read off ``system.accel``, not from the
+    symbolic ``Phi`` the explorer is generated from; the trajectory is mapped to the
+    browser's ``w = x'/mu + Phi(x)`` through ``x'``, so that a ``Phi`` that is not the
+    integral of ``phi`` still shows. Here the fast jumps are horizontal, which takes Radau
+    about half the steps of the phase plane ``(x, x')``, each cheaper (plain floats).
+    """
+    lc = LienardCoordinates(system, *lienard_form(system))
+    to_v, to_w = _lienard(spec, case["params"]["mu"])
+    x0 = case["start"][0]
+    w0 = to_v(*case["start"]) + lc.fF(x0)
+
+    def rhs(t: float, z: np.ndarray) -> list[float]:
+        x, w = z.tolist()
+        return [w - lc.fF(x), -lc.fg(x)]
+
+    def jac(t: float, z: np.ndarray) -> list[list[float]]:
+        (dxx, dxw, _), (dwx, dww, _), _ = lc.jac(t, z)
+        return [[dxx, dxw], [dwx, dww]]
+
+    sol = solve_ivp(rhs, (0.0, float(ts[-1])), [x0, w0], method="Radau", jac=jac,
+                    rtol=STIFF_RTOL, atol=STIFF_RTOL / 100, t_eval=ts)
+    x, v = sol.y[0], lc.v_of(sol.y)
+    return Reference(success=sol.success and len(sol.t) == len(ts), x=x, v=to_w(x, v))
+
+
 def _reference(name: str, spec: dict, case: dict, ts: np.ndarray):
     system = SYSTEMS[name](case["params"], spec)
+    lienard = spec["model"]["kind"] == "lienard"  # the relaxation oscillator, in (x, w)
+    if lienard and system.is_stiff:  # mu from about 10 to 1000
+        return system, _stiff_reference(system, spec, case, ts)
     # DOP853 even where simulate would choose Radau (van der Pol from mu = 10 on): as
-    # accurate, and far faster at this tolerance for mu <= 31.6. The relaxation oscillator
-    # (mu up to 1000) is left to simulate's choice, Radau where it is stiff (LSODA was
-    # seen 7e-6 off at rtol 1e-10, at mu = 42), at the browser's tolerance (1e-9: Radau's
-    # error is then about 1e-9 of the size, and a case takes seconds instead of half a
-    # minute at 1e-10)
-    stiff = spec["model"]["kind"] == "lienard"
-    method = {"method": "DOP853"} if system.smooth and not stiff else {}
+    # accurate, and far faster at this tolerance for mu <= 31.6
+    method = {"method": "DOP853"} if system.smooth else {}
     # at least as tight as the browser's tolerance (the hoop's is tighter near separatrices)
-    rtol = spec["model"]["rtol"] if stiff else min(1e-10, spec["model"].get("rtol", 1e-10))
+    rtol = min(1e-10, spec["model"].get("rtol", 1e-10))
     start = case["start"]
-    if stiff:  # the browser's start is (x, w): simulate starts from (x, x')
+    if lienard:  # the browser's start is (x, w): simulate starts from (x, x')
         to_v, to_w = _lienard(spec, case["params"]["mu"])
         start = [start[0], to_v(*start)]
     tr = osc.simulate(system, start, float(ts[-1]), t_eval=ts, rtol=rtol, atol=rtol / 100,
                       **method)
-    second = to_w(tr.x, tr.v) if stiff else tr.v
-    return system, Reference(success=tr.success, x=tr.x, v=second)
+    return system, Reference(success=tr.success, x=tr.x, v=to_w(tr.x, tr.v) if lienard else tr.v)
 
 
 RUN_CASES = """([id, cases]) => {
@@ -194,7 +243,6 @@ DOPRI = """() => {
 
 def _check_dopri_against_solve_ivp(page) -> None:
     """dopri.js itself (the general n-dimensional stepper and its events) against scipy."""
-    from scipy.integrate import solve_ivp
 
     def lorenz(t, y):
         return [10 * (y[1] - y[0]), y[0] * (28 - y[2]) - y[1], y[0] * y[1] - 8 / 3 * y[2]]
@@ -228,7 +276,6 @@ def _check_rosenbrock_against_radau(page) -> None:
     """rosenbrock.js itself (the n-dimensional stepper) against scipy's Radau, on
     Robertson's stiff kinetics (Hairer and Wanner, Sec. IV.1), where an explicit method
     would need millions of steps."""
-    from scipy.integrate import solve_ivp
 
     def f(t, y):
         return [-0.04 * y[0] + 1e4 * y[1] * y[2],
@@ -268,14 +315,14 @@ def _check_overlays(page, ex_id: str, spec: dict) -> None:
             want = series.x_at(series.omega_at(0.7, 0.9) * ts, 0.7, 0.9)
         elif kind == "envelope":
             p, ts = {"eps": 0.2, "a0": 3.0}, np.linspace(0.0, 30.0, 31)
-            want = osc.averaging(overlay["f"]).envelope(3.0, 0.2 * ts)
+            want = _averaging(overlay["f"]).envelope(3.0, 0.2 * ts)
         elif kind == "potential":
             p, ts = {"omega": 1.7}, np.linspace(-3.0, 3.0, 31)
             u = osc.rotating_hoop(1.7).potential
             want = u(ts) - u(0.0)
         elif kind == "relaxation":  # Phi and S on a grid, then c mu and c mu + d mu^(-1/3)
             p, ts = {"mu": 300.0}, np.linspace(-2.9, 3.1, 31)  # not at 0, where S is infinite
-            result = osc.relaxation(spec["model"]["phi"])
+            result = _relaxation(spec["model"]["phi"])
             big_phi = sp.lambdify(_X, result.fast_integral, "numpy")
             slow = sp.lambdify(_X, result.slow_integral, "numpy")
             want = np.concatenate([big_phi(ts), slow(ts), [result.period(300.0),
@@ -339,8 +386,8 @@ def _check_click_keys_and_sliders(page, ex_id: str, spec: dict) -> None:
         assert _drawing(page, ex_id) != before, f"{ex_id}: slider {k} changed nothing"
 
 
-@pytest.mark.parametrize("path", LIVE_PAGES)
-def test_live_explorers_agree_with_the_python_engine_and_answer_the_reader(visit, path):  # noqa: F811
+def check_live_page(visit, path: str) -> None:  # noqa: F811
+    """Every check of the module docstring on one page (``visit``: the fixture)."""
     require_site()
     v = visit(path)
     page = v.page
@@ -371,3 +418,8 @@ def test_live_explorers_agree_with_the_python_engine_and_answer_the_reader(visit
     result = axe_api.Axe().run(page, context="div.osc-live")  # every explorer, one audit
     assert result.response["passes"], "axe did not run"
     assert result.response["violations"] == [], result.generate_report()
+
+
+@pytest.mark.parametrize("path", [page for page in LIVE_PAGES if page not in STIFF_PAGES])
+def test_live_explorers_agree_with_the_python_engine_and_answer_the_reader(visit, path):  # noqa: F811
+    check_live_page(visit, path)

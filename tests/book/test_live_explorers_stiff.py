@@ -1,0 +1,55 @@
+"""The live explorers of ``test_live_explorers.py`` on the pages with the stiff relaxation
+explorer (sections 5-4 and exercise 5-12), in a module of their own so that the two halves
+run on the two workers at once; and the accuracy of the stiff reference they are held to.
+
+:func:`test_live_explorers._stiff_reference` integrates the relaxation oscillator by Radau
+in the engine's Liénard coordinates, at ten times the browser's tolerance; here it is held
+to ``osc.simulate`` in the phase plane ``(x, x')`` (the engine's own choice, Radau with the
+analytic Jacobian) at 1e-11, on both models of the book at the largest ``mu`` of the
+explorer's slider, across the fast jumps: they agree within 1e-9 of the size, a thousandth
+of the 1e-6 the browser is allowed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from test_live_explorers import (
+    STIFF_PAGES,
+    SYSTEMS,
+    _lienard,
+    _relaxation,
+    _stiff_reference,
+    check_live_page,
+)
+
+import oscillators as osc
+from oscillators.teaching.live import relaxation_live
+
+pytest.importorskip("playwright.sync_api")
+from test_browser import browser, visit  # noqa: F401  (the fixtures, shared)
+
+
+@pytest.mark.parametrize("path", STIFF_PAGES)
+def test_stiff_live_explorers_agree_with_the_python_engine_and_answer_the_reader(
+        visit, path):  # noqa: F811
+    check_live_page(visit, path)
+
+
+@pytest.mark.parametrize("phi", ["x**2 - 1", "-(1 + x - x**2)"])  # sec. 5-4, exercise 5-12
+def test_the_stiff_reference_agrees_with_simulate_in_the_phase_plane(phi):
+    mu = 1000.0  # the slider's largest, the stiffest
+    result = _relaxation(phi)
+    spec = relaxation_live(result, mu).spec
+    case = {"params": {"mu": mu}, "start": [0.5, 0.3]}
+    ts = np.linspace(0.0, 0.7 * float(result.period(mu)), 61)  # both jumps of a turn
+    system = SYSTEMS["relaxation"](case["params"], spec)
+    assert system.is_stiff
+    new = _stiff_reference(system, spec, case, ts)
+    to_v, to_w = _lienard(spec, mu)
+    ref = osc.simulate(system, [0.5, to_v(0.5, 0.3)], float(ts[-1]), t_eval=ts,
+                       rtol=1e-11, atol=1e-13)
+    assert new.success and ref.success
+    scale = max(np.max(np.abs(ref.x)), np.max(np.abs(to_w(ref.x, ref.v))))
+    err = max(np.max(np.abs(new.x - ref.x)), np.max(np.abs(new.v - to_w(ref.x, ref.v))))
+    assert err <= 1e-9 * scale, f"{phi}: the stiff reference is {err / scale:.1e} off"
