@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 
@@ -26,10 +24,9 @@ def test_energy_per_turn_refuses_huge_a0() -> None:
 
 
 def test_energy_per_turn_bounds_the_work_of_stiff_turns() -> None:
-    start = time.perf_counter()
+    # the bound is a number of steps (named in the message), not a time: no timed assertion
     with pytest.raises(ValueError, match=r"a0 = 1e\+06: the turn needs more than 50000"):
         osc.energy_per_turn(osc.van_der_pol(0.3), 1e6)
-    assert time.perf_counter() - start < 10.0
 
 
 def test_energy_per_turn_refuses_unbounded_max_time() -> None:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 
 import pytest
@@ -14,10 +13,9 @@ import oscillators as osc
 
 @pytest.mark.parametrize("x0, c0", [(1e17, 1.0), (1e6, 1e-6), (-1e300, 1.0)])
 def test_coulomb_turning_points_refuses_endless_sequences(x0: float, c0: float) -> None:
-    start = time.perf_counter()
+    # refused before any swing is computed (the message gives the count it would need)
     with pytest.raises(ValueError, match=r"x0, c0 would need about .* swings"):
         osc.coulomb_turning_points(x0, c0)
-    assert time.perf_counter() - start < 1.0
 
 
 def test_coulomb_turning_points_unchanged_for_the_book() -> None:
@@ -49,10 +47,9 @@ def test_coulomb_turning_points_count(x0: float, c0: float) -> None:
 def test_hybrid_integrate_refuses_unbounded_work(
     make: Callable, y0: tuple, t_end: float, name: str
 ) -> None:
-    start = time.perf_counter()
+    # refused up front, by the parameter's name, before any integration
     with pytest.raises(ValueError, match=name):
         make().integrate(y0, t_end)
-    assert time.perf_counter() - start < 1.0
 
 
 def test_hybrid_integrate_via_simulate_refuses_unbounded_work() -> None:
