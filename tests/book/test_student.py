@@ -14,6 +14,7 @@ import ast
 import contextlib
 import html
 import io
+import itertools
 import json
 import os
 import re
@@ -190,6 +191,10 @@ class Fingerprints:
                 for win in windows(ws, min(len(ws), WINDOW)):
                     self._add(win, "check name: " + name)
         self.names = names
+        self.sizes = sorted({len(win) for win in self.forbidden})
+        # hits() looks for the windows where a text has their first two words
+        assert min(self.sizes, default=2) >= 2, "a forbidden window of one word"
+        self.heads = {win[:2] for win in self.forbidden}
         allowed_words = {w for ws in allowed_ws for w in ws}
         solution_words = {w for texts in self.solution.values() for t in texts
                           for w in re.findall(r"[a-z]{7,}", t.lower())}
@@ -207,8 +212,13 @@ class Fingerprints:
     def hits(self, text: str) -> list[tuple[str, str]]:
         ws = words(text)
         found = []
-        for n in sorted({len(w) for w in self.forbidden}):
-            for win in windows(ws, n) & self.forbidden.keys():
+        # every forbidden window has three words or more, so one can only start where the
+        # text has the first two words of one: the windows made at those places alone are
+        # the forbidden windows of the text, as with the windows made at every place
+        places = [i for i, pair in enumerate(itertools.pairwise(ws)) if pair in self.heads]
+        for n in self.sizes:
+            candidates = {tuple(ws[i:i + n]) for i in places if i + n <= len(ws)}
+            for win in candidates & self.forbidden.keys():
                 found.append((" ".join(win), self.forbidden[win]))
         return found
 
