@@ -5,6 +5,12 @@ PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
+# The axe-core the accessibility audits run (tests/book/builtsite.py: axe_js), installed from
+# the npm registry into the venv, so the tests read it offline. Not the axe bundled in
+# axe-playwright-python (4.12.1), whose colour-contrast rule is 3-4 times slower (its Color
+# class; fixed upstream, dequelabs/axe-core PR #5323).
+AXE_CORE := 4.14.1
+AXE_JS := $(VENV)/axe/node_modules/axe-core/axe.min.js
 # Sphinx: warnings are errors (-W), every reference must resolve (-n), and all problems are
 # reported before failing (--keep-going). A crashing cell is an error, so it fails too.
 JB_FLAGS := -W -n --keep-going
@@ -12,7 +18,7 @@ JOBS ?= 2
 
 .PHONY: book test lint clean clean-notebooks check-notebooks record-notebooks lab bench venv pdf
 
-venv: $(STAMP)
+venv: $(STAMP) $(AXE_JS)
 
 # The requirements are installed by uv, the installer pinned here: it resolves, unpacks and
 # byte-compiles them in parallel (19 s with its cache, where pip took 78 s). Compiled at
@@ -27,13 +33,19 @@ $(STAMP): requirements.txt pyproject.toml
 	$(VENV)/bin/uv pip install --quiet --compile-bytecode --python $(PY) -r requirements.txt
 	touch $(STAMP)
 
+# axe-core $(AXE_CORE) (above), reinstalled when the Makefile (its version) changes
+$(AXE_JS): Makefile
+	@command -v npm >/dev/null 2>&1 || { echo "need npm (Node.js) to install axe-core"; exit 1; }
+	npm install --silent --no-save --no-audit --no-fund --prefix $(VENV)/axe axe-core@$(AXE_CORE)
+	touch $(AXE_JS)
+
 # the notebooks are executed two at a time into _build/.jupyter_cache (bookkit.execute),
 # then the HTML is built from that cache
 book: $(STAMP)
 	$(PY) -m bookkit.execute .
 	$(VENV)/bin/jupyter-book build . --builder html $(JB_FLAGS)
 
-test: $(STAMP)
+test: $(STAMP) $(AXE_JS)
 	$(PY) -m pytest -n $(JOBS) --dist loadfile -rfEs --durations=15 $(PYTEST_ARGS)
 
 lint: $(STAMP)

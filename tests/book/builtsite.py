@@ -7,8 +7,10 @@ browser is a failure, since CI builds the book first and installs Chromium.
 
 from __future__ import annotations
 
+import functools
 import os
 import pathlib
+import sys
 
 import pytest
 import yaml
@@ -19,6 +21,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 SITE = ROOT / "_build" / "html"
 STUDENT_SITE = ROOT / "_student" / "_build" / "html"
 IN_CI = os.environ.get("CI", "").lower() == "true"
+#: The axe-core the audits run: the version pinned in the Makefile (AXE_CORE), which
+#: ``make venv`` installs with npm into the virtual environment (see ``axe``).
+AXE_JS = pathlib.Path(sys.prefix) / "axe" / "node_modules" / "axe-core" / "axe.min.js"
 
 
 def require(condition: bool, reason: str) -> None:
@@ -46,6 +51,24 @@ def chromium_path() -> str | None:
         return local_browser.chromium_path()
     except FileNotFoundError:
         return None
+
+
+@functools.cache
+def axe() -> object:
+    """The axe-core runner of every audit: an ``axe_playwright_python`` ``Axe`` on ``AXE_JS``.
+
+    Not the older axe bundled in ``axe-playwright-python``, whose colour-contrast rule is 3-4
+    times slower (see the Makefile's AXE_CORE). Skips (fails under CI) when it is missing.
+    Call it after ``pytest.importorskip("axe_playwright_python.sync_playwright")``.
+
+    Example
+    -------
+    >>> axe().run(page, options={"runOnly": ["image-alt"]})  # doctest: +SKIP
+    """
+    from axe_playwright_python.sync_playwright import Axe
+
+    require(AXE_JS.is_file(), f"no axe-core in {AXE_JS}: `make venv` installs it with npm")
+    return Axe.from_file(AXE_JS)
 
 
 def toc_files() -> list[str]:

@@ -38,10 +38,10 @@ from dataclasses import dataclass, field
 from urllib.parse import urlparse
 
 import pytest
-from builtsite import SITE
+from builtsite import SITE, axe
 from test_browser import LOCAL, browser  # noqa: F401 (browser: the fixture, reused)
 
-axe_api = pytest.importorskip("axe_playwright_python.sync_playwright")
+pytest.importorskip("axe_playwright_python.sync_playwright")
 
 TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 OPTIONS = {"runOnly": {"type": "tag", "values": TAGS}, "resultTypes": ["violations"]}
@@ -150,7 +150,7 @@ def _is_redirect(root: pathlib.Path, path: str) -> bool:
 def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = ()) -> Audit:
     """Audit every page of ``root`` with axe, and measure its code cells at 1280 px; the
     pages in ``shared`` (audited in the other edition) only get their images checked."""
-    axe = axe_api.Axe()
+    runner = axe()
     context = chromium.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
     external: list[str] = []
@@ -195,10 +195,10 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = ()) -
             page.evaluate(OPEN_ALL)  # clicks each solution's title, as a reader would
             current[0] = None
             page.wait_for_function(SETTLED, timeout=10000)
-            others = axe.run(page, options={**OPTIONS, "rules": {CONTRAST: {"enabled": False}}})
-            contrast = axe.run(page, context=None if path == CODE_PAGE else CODE,
-                               options={"runOnly": {"type": "rule", "values": [CONTRAST]},
-                                        "resultTypes": ["violations"]})
+            others = runner.run(page, options={**OPTIONS, "rules": {CONTRAST: {"enabled": False}}})
+            contrast = runner.run(page, context=None if path == CODE_PAGE else CODE,
+                                  options={"runOnly": {"type": "rule", "values": [CONTRAST]},
+                                           "resultTypes": ["violations"]})
             assert others.response["passes"], f"axe did not run on {path}"
             result.audited += 1
             result.wide_code += [f"{path}: {line}" for line in page.evaluate(WIDE_CODE)]
@@ -265,7 +265,7 @@ def test_the_audit_finds_a_planted_violation(browser):  # noqa: F811
     try:
         page.set_content('<html lang="en"><title>t</title><main><img src="data:,">'
                          '<p style="color:#bbb;background:#fff">low contrast</p></main></html>')
-        ids = {v["id"] for v in axe_api.Axe().run(page, options=OPTIONS).response["violations"]}
+        ids = {v["id"] for v in axe().run(page, options=OPTIONS).response["violations"]}
     finally:
         context.close()
     assert {"image-alt", "color-contrast"} <= ids

@@ -43,15 +43,15 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 import sympy as sp
-from builtsite import ROOT, chapter_pages, require_site
+from builtsite import ROOT, axe, chapter_pages, require_site
 from scipy.integrate import solve_ivp
 
 import oscillators as osc
 from oscillators.analysis.cycles.flow import LienardCoordinates, lienard_form
 
 pytest.importorskip("playwright.sync_api")
-axe_api = pytest.importorskip("axe_playwright_python.sync_playwright")
-from test_browser import browser, visit  # noqa: E402, F401  (the fixtures, shared)
+pytest.importorskip("axe_playwright_python.sync_playwright")
+from test_browser import browser, visit  # noqa: F401  (the fixtures, shared)
 
 _CALL = re.compile(r"osc\.explorers\.(\w+)_explorer\((.*)\)\s*$", re.S)
 CASES = 10
@@ -415,7 +415,7 @@ def check_live_page(visit, path: str) -> None:  # noqa: F811
     # the page's own errors: axe then fetches the stylesheets itself, and resolves the
     # theme's @import "../basic.css" against the site's root (a 404 of axe's)
     assert v.errors == [], f"console errors: {v.errors}"
-    result = axe_api.Axe().run(page, context="div.osc-live")  # every explorer, one audit
+    result = axe().run(page, context="div.osc-live")  # every explorer, one audit
     assert result.response["passes"], "axe did not run"
     assert result.response["violations"] == [], result.generate_report()
 
