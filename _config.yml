@@ -93,6 +93,9 @@ sphinx:
     # error "Got invalid theme mode" on a first visit)
     html_context:
       default_mode: light
+    # our versions of two of the theme's components (the search and colour-mode buttons),
+    # whose accessible names contain their visible text (WCAG 2.5.3; see each template)
+    templates_path: ["book/_templates"]
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
