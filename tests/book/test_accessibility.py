@@ -5,9 +5,16 @@ Each page of the full edition (``_build/html``) and of the student edition
 (``_student/_build/html``, audited in ``test_accessibility_student.py``, so that the two
 audits can run on the two cores at once) is loaded in one browser context, one after the
 other, with every request to another host blocked and counted (none is allowed), its math
-typeset and its collapsed blocks opened, and audited by axe-core (``axe-playwright-python``,
-which ships axe, so nothing is downloaded) against WCAG 2.0 and 2.1, levels A and AA. The
-audit must find nothing.
+typeset and its collapsed blocks opened, and audited by axe-core against WCAG 2.0 and 2.1,
+levels A and AA. The audit must find nothing.
+
+The axe-core that runs is the version pinned in the Makefile (AXE_CORE, 4.14.1), which
+``make venv`` installs with npm into the virtual environment, so nothing is downloaded at
+test time; ``axe-playwright-python`` only drives it (:func:`builtsite.axe`, used by every
+test that runs axe). Not the axe it bundles (4.12.1): that one's colour-contrast rule is
+3-4 times slower (its Color class, fixed upstream in dequelabs/axe-core PR #5323), and it
+leaves out WCAG 2.5.3 Label in Name (``label-content-name-mismatch``, then experimental),
+which the book's frame now passes (``book/_templates``, :mod:`bookkit.aria`).
 
 Colour contrast, by far the costliest rule, is measured on every page except inside the
 code cells' source (``.cell_input``), whose thousands of highlighted tokens take most of
