@@ -1,7 +1,9 @@
 """Build and test speed of the book, measured in one run on a fresh clone.
 
-Measures, in a clone of the committed repository (reusing this checkout's .venv, so that
-installing packages is not part of any timing):
+Measures, in a clone of the committed repository (with a virtual environment of its own,
+made by ``make venv`` before any timing, so that installing packages is not part of one; not
+this checkout's .venv, whose editable install points at this checkout's sources, which the
+grading sandbox of the clone's tests does not show its kernels):
 
 1. a clean build with every notebook executed (``make book``),
 2. a rebuild with nothing changed,
@@ -61,7 +63,7 @@ def run(cmd: list[str], cwd: pathlib.Path) -> tuple[float, str]:
 
 
 def make(target: str, cwd: pathlib.Path) -> tuple[float, str]:
-    # -o: treat the venv stamp as up to date, so that no pip install runs inside a timing
+    # -o: treat the venv stamp as up to date, so that no install runs inside a timing
     return run(["make", "-o", ".venv/.installed", target], cwd)
 
 
@@ -143,7 +145,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="bench-book-") as tmp:
         clone = pathlib.Path(tmp) / "repo"
         subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
-        os.symlink(ROOT / ".venv", clone / ".venv")
+        run(["make", "venv"], clone)  # not timed
         t, _ = make("book", clone)
         rows.append(("clean build", t, GOALS["clean build"]))
         notebooks = slowest(clone / "_build" / ".jupyter_cache", n=100)
