@@ -11,7 +11,7 @@ and worked as a reader would:
 - trajectories from ten random parameter values and starts agree with ``osc.simulate``
   within 1e-6 of the trajectory's size (its largest ``|x|`` or ``|x'|``) at sampled times,
   integrated in ``page.evaluate`` and compared here (where the relaxation oscillator is
-  stiff, the engine's Radau in its own Liénard coordinates stands for ``osc.simulate``:
+  stiff, LSODA in the engine's own Liénard coordinates stands for ``osc.simulate``:
   :func:`_stiff_reference`);
 - the overlay it compares with (the Lindstedt–Poincaré series, the averaged envelope, the
   modified potential, the relaxation limit's curve ``Phi`` and periods), computed in the
@@ -44,7 +44,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from builtsite import ROOT, axe, chapter_pages, require_site
-from scipy.integrate import solve_ivp
+from scipy.integrate import odeint, solve_ivp
 
 import oscillators as osc
 from oscillators.analysis.cycles.flow import LienardCoordinates, lienard_form
@@ -138,41 +138,42 @@ def _random_cases(spec: dict, rng: np.random.Generator) -> list[dict]:
     return cases
 
 
-#: the stiff reference's tolerance: ten times tighter than the browser's (1e-9), so that
-#: its own error (about 1e-11 of the size, see test_live_explorers_stiff.py) is far below
-#: the 1e-6 the comparison allows
-STIFF_RTOL = 1e-10
+#: the stiff reference's tolerance: a thousand times tighter than the browser's (1e-9), so
+#: that its own error (about 1e-11 of the size, see test_live_explorers_stiff.py) is far
+#: below the 1e-6 the comparison allows
+STIFF_RTOL = 1e-12
 
 
 def _stiff_reference(system, spec: dict, case: dict, ts: np.ndarray) -> Reference:
     """The relaxation oscillator ``system`` from the browser's start ``(x, w)``, integrated
-    by Radau in the Python engine's Liénard coordinates.
+    by LSODA (``scipy.integrate.odeint``) in the Python engine's Liénard coordinates.
 
     The coordinates are the engine's own (:class:`LienardCoordinates`, as
     ``osc.limit_cycle`` uses them for stiff Liénard systems): ``(x, W = x' + F(x))``, where
     ``F`` is integrated by numpy from the damping read off ``system.accel``, not from the
     symbolic ``Phi`` the explorer is generated from; the trajectory is mapped to the
     browser's ``w = x'/mu + Phi(x)`` through ``x'``, so that a ``Phi`` that is not the
-    integral of ``phi`` still shows. Here the fast jumps are horizontal, which takes Radau
-    about half the steps of the phase plane ``(x, x')``, each cheaper (plain floats).
+    integral of ``phi`` still shows. Another method than the browser's Rosenbrock and the
+    engine's Radau; ``odeint`` steps in Fortran, where ``solve_ivp``'s Radau steps in
+    Python: at 1e-12 it is 30 to 100 times faster than that Radau at 1e-10.
     """
     lc = LienardCoordinates(system, *lienard_form(system))
     to_v, to_w = _lienard(spec, case["params"]["mu"])
     x0 = case["start"][0]
     w0 = to_v(*case["start"]) + lc.fF(x0)
 
-    def rhs(t: float, z: np.ndarray) -> list[float]:
+    def rhs(z: np.ndarray, t: float) -> list[float]:
         x, w = z.tolist()
         return [w - lc.fF(x), -lc.fg(x)]
 
-    def jac(t: float, z: np.ndarray) -> list[list[float]]:
+    def jac(z: np.ndarray, t: float) -> list[list[float]]:
         (dxx, dxw, _), (dwx, dww, _), _ = lc.jac(t, z)
         return [[dxx, dxw], [dwx, dww]]
 
-    sol = solve_ivp(rhs, (0.0, float(ts[-1])), [x0, w0], method="Radau", jac=jac,
-                    rtol=STIFF_RTOL, atol=STIFF_RTOL / 100, t_eval=ts)
-    x, v = sol.y[0], lc.v_of(sol.y)
-    return Reference(success=sol.success and len(sol.t) == len(ts), x=x, v=to_w(x, v))
+    z, info = odeint(rhs, [x0, w0], ts, Dfun=jac, rtol=STIFF_RTOL, atol=STIFF_RTOL / 100,
+                     mxstep=10**6, full_output=True)
+    x, v = z[:, 0], lc.v_of(z.T)
+    return Reference(success=info["message"] == "Integration successful.", x=x, v=to_w(x, v))
 
 
 def _reference(name: str, spec: dict, case: dict, ts: np.ndarray):

@@ -2,12 +2,12 @@
 explorer (sections 5-4 and exercise 5-12), in a module of their own so that the two halves
 run on the two workers at once; and the accuracy of the stiff reference they are held to.
 
-:func:`test_live_explorers._stiff_reference` integrates the relaxation oscillator by Radau
-in the engine's Liénard coordinates, at ten times the browser's tolerance; here it is held
-to ``osc.simulate`` in the phase plane ``(x, x')`` (the engine's own choice, Radau with the
-analytic Jacobian) at 1e-11, on both models of the book at the largest ``mu`` of the
-explorer's slider, across the fast jumps: they agree within 1e-9 of the size, a thousandth
-of the 1e-6 the browser is allowed.
+:func:`test_live_explorers._stiff_reference` integrates the relaxation oscillator by
+LSODA in the engine's Liénard coordinates, at a thousandth of the browser's tolerance; here
+it is held to ``osc.simulate`` in the phase plane ``(x, x')`` (the engine's own choice,
+Radau with the analytic Jacobian) at 1e-11, on both models of the book at the largest ``mu`` of the
+explorer's slider, across the fast jumps: they agree within 1e-10 of the size (measured:
+1e-11), a ten-thousandth of the 1e-6 the browser is allowed.
 """
 
 from __future__ import annotations
@@ -52,4 +52,4 @@ def test_the_stiff_reference_agrees_with_simulate_in_the_phase_plane(phi):
     assert new.success and ref.success
     scale = max(np.max(np.abs(ref.x)), np.max(np.abs(to_w(ref.x, ref.v))))
     err = max(np.max(np.abs(new.x - ref.x)), np.max(np.abs(new.v - to_w(ref.x, ref.v))))
-    assert err <= 1e-9 * scale, f"{phi}: the stiff reference is {err / scale:.1e} off"
+    assert err <= 1e-10 * scale, f"{phi}: the stiff reference is {err / scale:.1e} off"
