@@ -20,7 +20,10 @@ Colour contrast, by far the costliest rule, is measured on every page except ins
 code cells' source (``.cell_input``), whose thousands of highlighted tokens take most of
 its time and have the same colours on every page (one Pygments stylesheet): those are
 measured in full on ``CODE_PAGE``, the page with the most code. Every other rule sees every
-element of every page.
+element of every page. So each page has two axe runs: every rule outside the code cells'
+source, and every rule but colour contrast inside it (on ``CODE_PAGE``, one run of every
+rule on the whole page). Both share nothing between them, and together cost about two
+thirds of what a run of every other rule on the whole page and one of colour contrast did.
 
 Images whose alt text is missing are reported as such (``image-alt``): alt
 texts come from the figure cells' metadata.
@@ -28,8 +31,12 @@ texts come from the figure cells' metadata.
 The same visit records what a reader's browser must do on every page: load with no console
 error and no request leaving the machine, typeset all its math with the MathJax served from
 the build, load every image, and (on the exercise pages) show each solution collapsed until
-its title is clicked. One visit per page, since loading and typesetting a page costs more
-than any of the checks.
+its title is clicked. It measures the code cells, solutions and check cells opened: none
+scrolls sideways at 1280 px, and each shows at least the line length the notebooks are
+formatted at (``test_code_width.CODE_WIDTH``, the ``line-length`` of ``book/ruff.toml``).
+On three pages of the full edition (``SCREENSHOTS``) it takes a screenshot for a person to
+look at, into ``_build/screenshots``. One visit per page, since loading and typesetting a
+page costs more than any of the checks.
 
 A page of the student edition whose article is byte-identical to the same page of the full
 edition (:func:`same_article_pages`) is not visited again: everything it shows a reader
@@ -47,6 +54,7 @@ from urllib.parse import urlparse
 import pytest
 from builtsite import SITE, axe
 from test_browser import LOCAL, browser  # noqa: F401 (browser: the fixture, reused)
+from test_code_width import CODE_WIDTH
 
 pytest.importorskip("axe_playwright_python.sync_playwright")
 
@@ -55,7 +63,16 @@ OPTIONS = {"runOnly": {"type": "tag", "values": TAGS}, "resultTypes": ["violatio
 CONTRAST = "color-contrast"
 # the code cells' tokens are measured for contrast on this page only (same stylesheet on all)
 CODE_PAGE = "book/sections/5-3-self-excited-oscillator.html"
-CODE = {"exclude": [[".cell_input"]]}
+# page -> what to scroll into view for its screenshot: typeset math and a figure on each
+SCREENSHOTS = {
+    "book/intro.html": "table",
+    "book/sections/5-1-conservative-oscillator.html": "#fig-5-3",
+    "book/exercises/exercise-5-03.html": ".solution.dropdown img",
+}
+#: every rule outside the code cells' source; every rule but colour contrast inside it
+OUTSIDE_CODE = {"exclude": [[".cell_input"]]}
+INSIDE_CODE = {"include": [[".cell_input"]]}
+NO_CONTRAST = {**OPTIONS, "rules": {CONTRAST: {"enabled": False}}}
 # every collapsed block open (solutions, toggles, <details>), so that axe sees its content:
 # one click on each collapsed block's toggle button (for an admonition the click reaches its
 # title's handler, as a reader's click on the title does; a second click, on the title and
@@ -73,6 +90,24 @@ OPEN_ALL = """() => {
 WIDE_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
     .filter(pre => pre.offsetParent !== null && pre.scrollWidth > pre.clientWidth)
     .map(pre => pre.textContent.split('\\n').reduce((a, b) => a.length > b.length ? a : b))"""
+#: Every shown ``pre`` of a code cell that shows fewer than ``width`` characters (its inner
+#: width over that of a character of its font), and how many shown ones are in a solution.
+NARROW_CODE = """(width) => {
+  const shown = [...document.querySelectorAll('div.cell_input pre')]
+    .filter(pre => pre.offsetParent !== null);
+  const narrow = shown.filter(pre => {
+    const style = getComputedStyle(pre);
+    const probe = document.createElement('span');
+    probe.textContent = 'x'.repeat(100);
+    pre.appendChild(probe);
+    const char = probe.getBoundingClientRect().width / 100;
+    probe.remove();
+    const inner = pre.clientWidth - parseFloat(style.paddingLeft)
+                  - parseFloat(style.paddingRight);
+    return Math.floor(inner / char) < width; });
+  return {narrow: narrow.map(pre => pre.textContent.slice(0, 60)),
+          in_solutions: shown.filter(pre => pre.closest('.solution') !== null).length};
+}"""
 #: How many code cells are shown (a page whose blocks did not open would show fewer).
 SHOWN_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
     .filter(pre => pre.offsetParent !== null).length"""
@@ -81,6 +116,9 @@ SHOWN_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
 SETTLED = """() => [...document.querySelectorAll('pre, .cell_output > .output')]
     .every(e => !(e.scrollWidth > e.clientWidth || e.scrollHeight > e.clientHeight)
                 || e.tabIndex === 0)"""
+#: No animation is running: the opened blocks have faded in (``collapsed-fade-in``, the
+#: toggles' opacity transition), so that colour contrast is measured on their final colours.
+STILL = "() => document.getAnimations().every(a => a.playState !== 'running')"
 #: The text of every math element MathJax left untypeset.
 UNTYPESET = """() => [...document.querySelectorAll('.math')]
     .filter(e => !e.querySelector('mjx-container')).map(e => e.textContent.slice(0, 60))"""
@@ -105,6 +143,10 @@ class Audit:
     violations: list[str] = field(default_factory=list)
     external: list[str] = field(default_factory=list)
     wide_code: list[str] = field(default_factory=list)
+    #: code cells that show fewer than CODE_WIDTH characters
+    narrow_code: list[str] = field(default_factory=list)
+    #: page -> how many code cells of its solutions are shown (pages with solutions only)
+    solution_code: dict[str, int] = field(default_factory=dict)
     code_cells: int = 0
     audited: int = 0
     errors: list[str] = field(default_factory=list)
@@ -115,6 +157,8 @@ class Audit:
     solutions: dict[str, tuple[list[bool], list[bool]]] = field(default_factory=dict)
     #: pages not visited, since the other edition's page has the same article
     shared: list[str] = field(default_factory=list)
+    #: the screenshots written (SCREENSHOTS, full edition only)
+    screenshots: list[pathlib.Path] = field(default_factory=list)
 
 
 ARTICLE = re.compile(r'<article class="bd-article"[^>]*>(.*?)</article>', re.S)
@@ -154,9 +198,21 @@ def _is_redirect(root: pathlib.Path, path: str) -> bool:
     return 'http-equiv="Refresh"' in (root / path).read_text(encoding="utf-8")
 
 
-def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = ()) -> Audit:
+def screenshot(page, path: str, folder: pathlib.Path) -> pathlib.Path:
+    """The viewport of ``page`` (the site's ``path``) with ``SCREENSHOTS[path]`` in view,
+    written into ``folder``."""
+    page.locator(SCREENSHOTS[path]).first.scroll_into_view_if_needed()
+    target = folder / (path.replace("/", "_").removesuffix(".html") + ".png")
+    target.unlink(missing_ok=True)
+    page.screenshot(path=str(target), full_page=False)
+    return target
+
+
+def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = (),
+          screenshots: pathlib.Path | None = None) -> Audit:
     """Audit every page of ``root`` with axe, and measure its code cells at 1280 px; the
-    pages in ``shared`` (audited in the other edition) only get their images checked."""
+    pages in ``shared`` (audited in the other edition) only get their images checked. With
+    ``screenshots`` (a folder), the pages of ``SCREENSHOTS`` are photographed there."""
     runner = axe()
     context = chromium.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
@@ -202,18 +258,25 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = ()) -
             page.evaluate(OPEN_ALL)  # clicks each solution's title, as a reader would
             current[0] = None
             page.wait_for_function(SETTLED, timeout=10000)
-            others = runner.run(page, options={**OPTIONS, "rules": {CONTRAST: {"enabled": False}}})
-            contrast = runner.run(page, context=None if path == CODE_PAGE else CODE,
-                                  options={"runOnly": {"type": "rule", "values": [CONTRAST]},
-                                           "resultTypes": ["violations"]})
-            assert others.response["passes"], f"axe did not run on {path}"
+            page.wait_for_function(STILL, timeout=10000)
+            runs = [runner.run(page, context=None if path == CODE_PAGE else OUTSIDE_CODE,
+                               options=OPTIONS)]
+            if path != CODE_PAGE and page.locator(".cell_input").count():
+                runs.append(runner.run(page, context=INSIDE_CODE, options=NO_CONTRAST))
+            assert all(run.response["passes"] for run in runs), f"axe did not run on {path}"
             result.audited += 1
             result.wide_code += [f"{path}: {line}" for line in page.evaluate(WIDE_CODE)]
+            widths = page.evaluate(NARROW_CODE, CODE_WIDTH)
+            result.narrow_code += [f"{path}: {line}" for line in widths["narrow"]]
             result.code_cells += page.evaluate(SHOWN_CODE)
             result.broken_images += [f"{path}: {src}" for src in page.evaluate(BROKEN_IMAGES)]
             if at_load:
                 result.solutions[path] = (at_load, page.evaluate(SOLUTIONS_SHOWN))
-            for v in others.response["violations"] + contrast.response["violations"]:
+                result.solution_code[path] = widths["in_solutions"]
+            if screenshots is not None and path in SCREENSHOTS:
+                screenshots.mkdir(exist_ok=True)
+                result.screenshots.append(screenshot(page, path, screenshots))
+            for v in (v for run in runs for v in run.response["violations"]):
                 targets = [" ".join(n["target"]) for n in v["nodes"][:3]]
                 note = " (alt text missing: set it in the figure cell's metadata)" \
                     if v["id"] == "image-alt" else ""
@@ -227,7 +290,7 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = ()) -
 @pytest.fixture(scope="module")
 def full_audit(browser, site_url) -> Audit:  # noqa: F811
     assert (SITE / CODE_PAGE).exists()
-    return audit(browser, site_url, SITE)
+    return audit(browser, site_url, SITE, screenshots=SITE.parent / "screenshots")
 
 
 def test_full_edition_has_no_wcag_violations(full_audit):
@@ -264,6 +327,18 @@ def test_no_code_cell_of_the_full_edition_scrolls_sideways_at_1280_px(full_audit
     # the solutions' code is shown too (opened), so there are more cells than pages
     assert full_audit.code_cells > 5 * full_audit.audited
     assert full_audit.wide_code == [], "\n".join(full_audit.wide_code[:5])
+
+
+def test_every_code_cell_shows_the_lint_line_length_at_1280_px(full_audit):
+    # on every page, solutions and check cells opened; the exercise pages' solutions do
+    # have code cells (measured, so shown)
+    assert full_audit.narrow_code == [], "\n".join(full_audit.narrow_code[:5])
+    assert len(full_audit.solution_code) == 12 and all(full_audit.solution_code.values())
+
+
+def test_screenshots_for_a_person_to_look_at(full_audit):
+    assert len(full_audit.screenshots) == len(SCREENSHOTS)
+    assert all(shot.stat().st_size > 10_000 for shot in full_audit.screenshots)
 
 
 def test_the_audit_finds_a_planted_violation(browser):  # noqa: F811

@@ -1,9 +1,10 @@
 """The axe-core audit of ``test_accessibility.py`` on every page of the student edition
 (``make student``): zero WCAG 2 A/AA violations, no request leaving the machine, no console
 error, all math typeset and images loaded, no solution left, and no code cell that scrolls
-sideways at 1280 px. In a file of its own, so that the two editions'
-audits run on the two cores at once. A page whose article is the full edition's, byte for
-byte, was audited there and is not visited again (:func:`test_accessibility.same_article_pages`)."""
+sideways at 1280 px or shows fewer characters than the notebooks' line length. In a file of
+its own, so that the two editions' audits run on the two cores at once. A page whose
+article is the full edition's, byte for byte, was audited there and is not visited again
+(:func:`test_accessibility.same_article_pages`)."""
 
 from __future__ import annotations
 
@@ -26,9 +27,10 @@ def test_student_edition_has_no_wcag_violations(student_audit):
     assert student_audit.violations == [], "\n".join(student_audit.violations)
 
 
-def test_no_code_cell_of_the_student_edition_scrolls_sideways_at_1280_px(student_audit):
+def test_no_code_cell_of_the_student_edition_is_too_narrow_at_1280_px(student_audit):
     assert student_audit.code_cells > 2 * student_audit.audited
     assert student_audit.wide_code == [], "\n".join(student_audit.wide_code[:5])
+    assert student_audit.narrow_code == [], "\n".join(student_audit.narrow_code[:5])
 
 
 def test_every_student_page_loads_offline_typesets_its_math_and_images(student_audit):

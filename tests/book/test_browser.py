@@ -1,10 +1,11 @@
 """The built book in a real browser (headless Chromium driven by Playwright), offline.
 
-The search page finds "van der Pol", and screenshots of three pages are written to
-``_build/screenshots`` for a person to look at. What every page must do in a browser (load
-offline without console errors, typeset its math, load its images, keep its solutions
-collapsed until clicked) is checked during the one visit per page of the accessibility
-audit, ``test_accessibility.py``.
+The search page finds "van der Pol". What every page must do in a browser (load offline
+without console errors, typeset its math, load its images, keep its solutions collapsed
+until clicked), and the screenshots of three pages for a person to look at
+(``_build/screenshots``), are done during the one visit per page of the accessibility
+audit, ``test_accessibility.py``. The fixtures here (the browser, a visit) are shared by
+the browser tests.
 """
 
 from __future__ import annotations
@@ -12,19 +13,13 @@ from __future__ import annotations
 from urllib.parse import urlparse
 
 import pytest
-from builtsite import SITE, chromium_path, require
+from builtsite import chromium_path, require
 
 from bookkit.local_browser import CHROMIUM_ARGS
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 
 LOCAL = {"127.0.0.1", "localhost", "::1", ""}
-# page -> what to scroll into view: typeset math and a figure on each
-SCREENSHOTS = {
-    "book/intro.html": "table",
-    "book/sections/5-1-conservative-oscillator.html": "#fig-5-3",
-    "book/exercises/exercise-5-03.html": ".solution.dropdown img",
-}
 
 
 @pytest.fixture(scope="module")
@@ -88,18 +83,3 @@ def test_search_finds_van_der_pol(visit):
     results.first.wait_for(timeout=20000)
     assert results.count() >= 1
     assert v.external == [] and v.errors == []
-
-
-def test_screenshots_for_a_person_to_look_at(visit):
-    out = SITE.parent / "screenshots"
-    out.mkdir(exist_ok=True)
-    for path, selector in SCREENSHOTS.items():
-        v = visit(path)
-        if v.page.locator(".math").count():
-            v.typeset()
-        for solution in v.page.locator(".solution.dropdown > .admonition-title").all():
-            solution.click()  # open the solutions, so that their figures show
-        v.page.locator(selector).first.scroll_into_view_if_needed()
-        target = out / (path.replace("/", "_").removesuffix(".html") + ".png")
-        v.page.screenshot(path=str(target), full_page=False)
-        assert target.stat().st_size > 10_000
