@@ -49,6 +49,10 @@ __all__ = ["PdfResult", "build_pdf", "build_singlehtml", "pdf_path", "print_pdf"
 #: Run in the page before printing: open the solutions, start each chapter on a new sheet,
 #: wrap long code lines and table cells and let every box show all of its content
 #: (``overflow: auto`` would cut it at the sheet's edge); returns the number of chapters.
+#: No shadows: the theme gives every admonition one, marked ``!important``, which Chromium
+#: prints as a page-sized raster mask on every sheet a solution spans (about 250 images of
+#: the 446, and a quarter of the printing time); the selector has an id's weight, so that
+#: it wins over the theme's classes.
 #: The single page opens with the book's table of contents (the introduction's toctree),
 #: and ``outline=True`` adds it as PDF bookmarks.
 _PREPARE = """() => {
@@ -60,7 +64,8 @@ _PREPARE = """() => {
     span[id^="document-"] + section { break-before: page; }
     figure, img, table.osc-checks tr { break-inside: avoid; }
     pre { white-space: pre-wrap !important; overflow-wrap: anywhere; }
-    * { box-shadow: none !important; overflow: visible !important; }
+    * { overflow: visible !important; }
+    :is(html, #no-such-id) * { box-shadow: none !important; }
     table { width: 100% !important; max-width: 100% !important; }
     td, th { overflow-wrap: anywhere; font-size: 7.5pt !important; padding: 2px 4px !important; }
     td code, td pre { font-size: 7pt !important; }

@@ -4,7 +4,8 @@
 sheet with its title. The tests find every chapter title, every textbook figure's caption
 (all 32 in the full book), a row of each chapter's check table, as many colour images on
 each chapter's pages as the chapter has figures (``pdfimages -list``; the grey ones are the
-clip masks Chromium writes), and no math left as TeX outside the printed code. They fail
+clip masks Chromium writes), no image the size of a sheet, and no math left as TeX outside
+the printed code. They fail
 under CI when a PDF is missing and skip locally (``make pdf``).
 """
 
@@ -127,13 +128,29 @@ def test_a_check_table_row_of_every_chapter_is_printed(edition):
     assert missing == [] and with_tables >= 4
 
 
+def pdf_images(edition: str) -> list[list[str]]:
+    """The fields of each image of ``pdfimages -list`` (page, num, type, width, height,
+    color, comp, bpc, enc, interp, object, ID, x-ppi, y-ppi, size, ratio)."""
+    pdf_pages(edition)  # requires the PDF
+    listing = subprocess.run(["pdfimages", "-list", str(pdf_path(EDITIONS[edition]))],
+                             check=True, capture_output=True, text=True).stdout
+    return [line.split() for line in listing.splitlines()[2:]]
+
+
+@pytest.mark.parametrize("edition", EDITIONS)
+def test_no_sheet_carries_a_page_sized_image(edition):
+    # what Chromium prints for a shadow that a page break cuts: a grey raster mask the
+    # size of the sheet, on every sheet of the box (the admonitions' shadows made 250 of
+    # them, until bookkit.pdf removed every shadow); no figure is half a sheet
+    sheet = 595.0 * 842.0  # A4, in points
+    big = [f for f in pdf_images(edition)
+           if int(f[3]) / int(f[12]) * int(f[4]) / int(f[13]) * 72**2 > sheet / 2]
+    assert big == [], f"{len(big)} page-sized images, the first on sheet {big[0][0]}"
+
+
 @pytest.mark.parametrize("edition", EDITIONS)
 def test_every_chapter_has_its_figures_as_images(edition):
-    path = pdf_path(EDITIONS[edition])
-    pdf_pages(edition)  # requires the PDF
-    listing = subprocess.run(["pdfimages", "-list", str(path)], check=True,
-                             capture_output=True, text=True).stdout.splitlines()[2:]
-    colour = collections.Counter(int(f[0]) for f in map(str.split, listing)
+    colour = collections.Counter(int(f[0]) for f in pdf_images(edition)
                                  if f[2] == "image" and f[5] != "gray")
     single = (EDITIONS[edition] / "_build" / "singlehtml" / "index.html").read_text(
         encoding="utf-8")
