@@ -1,9 +1,10 @@
 """Where the time of a CI run goes: its phases, and its test phase by group of test files.
 
-``.ci/run`` times each of its phases (venv, book, student, pdf, test) into
-``_build/ci-phases.tsv`` and has ``make test`` write a JUnit report
-(``_build/test-report.xml``). This script turns the two into one table, each phase and
-each group of tests next to its budget, so that the next addition shows what it costs:
+``.ci/run`` times each of its phases (venv, book, student, pdf, test, and grading as a
+user beside the pdf) and the whole run into ``_build/ci-phases.tsv`` and has ``make test``
+write a JUnit report (``_build/test-report.xml``). This script turns the two into one
+table, each phase and each group of tests next to its budget, so that the next addition
+shows what it costs:
 
 - ``python benchmarks/ci_phases.py``: the table of the last CI run in this checkout (what
   ``.ci/run`` prints at its end);
@@ -36,6 +37,10 @@ REPORT_FILE = pathlib.Path("_build") / "test-report.xml"
 PHASE_BUDGETS = {"venv": 40.0, "book": 75.0, "student": 35.0, "pdf": 45.0, "test": 180.0,
                  "grading as a user": 30.0}
 TOTAL_BUDGET = 360.0
+#: Phases that ``.ci/run`` runs at the same time as another (shown beside it); the whole
+#: run's time is then not the sum of the phases, so ``.ci/run`` records it too ("whole run").
+BESIDE = {"grading as a user": "pdf"}
+WHOLE = "whole run"
 
 #: Test groups, by the first matching prefix of the test's module path, and their budgets
 #: in worker seconds (the test phase has 2 x 180 of them).
@@ -96,13 +101,17 @@ def group_seconds(report: pathlib.Path) -> dict[str, tuple[float, int]]:
 def table(phases: dict[str, float], groups: dict[str, tuple[float, int]]) -> str:
     """The phase table and the group table, as Markdown."""
     lines = ["| CI phase | seconds | budget | met |", "| --- | ---: | ---: | --- |"]
+    phases = dict(phases)
+    total = phases.pop(WHOLE, None)
+    if total is None:  # an older record, or a run without overlapping phases
+        total = sum(phases.values())
     for name, seconds in phases.items():
         budget = PHASE_BUDGETS.get(name)
         met = "" if budget is None else ("yes" if seconds <= budget else "NO")
-        lines.append(f"| {name} | {seconds:.1f} | {'' if budget is None else f'{budget:g}'} "
+        label = f"{name} (beside {BESIDE[name]})" if name in BESIDE else name
+        lines.append(f"| {label} | {seconds:.1f} | {'' if budget is None else f'{budget:g}'} "
                      f"| {met} |")
-    total = sum(phases.values())
-    lines.append(f"| whole run | {total:.1f} | {TOTAL_BUDGET:g} | "
+    lines.append(f"| {WHOLE} | {total:.1f} | {TOTAL_BUDGET:g} | "
                  f"{'yes' if total <= TOTAL_BUDGET else 'NO'} |")
     if groups:
         lines += ["", "| test group | tests | worker seconds | budget | met |",
