@@ -11,25 +11,34 @@ The cache is keyed on the notebooks' code. Their results also depend on the pack
 cache is emptied whenever the source changed (:func:`bookkit.cache.fresh_cache`); on a clean
 clone (CI) every notebook is executed.
 
-Two things keep that fast. Each worker takes one notebook at a time, the next one as soon as
-it is free (jupyter-cache's own ``local-parallel`` hands out notebooks two by two, in the
-order of the table of contents, so one worker could be left alone with the last two). And
-the bytecode of :mod:`oscillators` and :mod:`bookkit` is written once before the kernels
-start (:func:`compile_packages`): where writing bytecode is off
-(``PYTHONDONTWRITEBYTECODE``), every kernel would otherwise compile their 120 modules
-again, some 0.4 s each.
+Three things keep that fast. Each worker takes one notebook at a time, the next one as soon
+as it is free (jupyter-cache's own ``local-parallel`` hands out notebooks two by two, in the
+order of the table of contents, so one worker could be left alone with the last two). The
+bytecode of :mod:`oscillators` and :mod:`bookkit` is written once before the kernels start
+(:func:`compile_packages`): where writing bytecode is off (``PYTHONDONTWRITEBYTECODE``),
+every kernel would otherwise compile their 120 modules again, some 0.4 s each. And each
+notebook's kernel is forked from a server of the worker's that has imported ipykernel and
+:data:`WARM_MODULES` (:class:`bookkit.grading.forked_kernel.ForkServer`, the grader's, here
+without sandbox or limits), instead of starting Python and importing them again: a kernel
+started from scratch takes about 3 s before its first cell has run, a forked one about
+1.4 s, and the 16 notebooks of the book take 52-54 s instead of 69-75 s (measured side by
+side). jupyter-cache runs each notebook with nbclient, which takes the kernel manager to
+use (:class:`_WarmWorker`); a server that fails falls back to a plain launch.
 """
 
 from __future__ import annotations
 
 import argparse
 import compileall
+import functools
+import json
 import logging
 import multiprocessing
 import os
 import pathlib
 import sys
 import time
+import uuid
 from typing import Any
 
 import yaml
@@ -38,7 +47,16 @@ import bookkit
 import oscillators
 from bookkit.cache import copy_executions, fresh_cache
 
-__all__ = ["compile_packages", "execute", "toc_notebooks"]
+__all__ = ["WARM_MODULES", "compile_packages", "execute", "toc_notebooks"]
+
+#: What each worker's fork server imports before it forks a kernel per notebook: the
+#: libraries the notebooks import whose import does nothing that depends on the kernel.
+#: Not matplotlib, :mod:`oscillators` or :mod:`bookkit`: imported, they configure the
+#: running IPython shell (matplotlib's inline backend, the retina figure format) or read
+#: what the kernel sets up (``MPLBACKEND``), which a server has not got; each kernel imports
+#: them itself, as a kernel started from scratch does (with matplotlib in the server, a
+#: kernel shows no figure: ``tests/book/test_execute.py``).
+WARM_MODULES = ("numpy", "scipy.integrate", "scipy.optimize", "scipy.special", "sympy")
 
 
 def toc_notebooks(root: str | pathlib.Path) -> list[pathlib.Path]:
@@ -153,15 +171,63 @@ def compile_packages() -> list[pathlib.Path]:
     return roots
 
 
+def _warm_manager() -> Any:
+    """A kernel manager whose kernel is forked by this process's fork server (started on
+    first use, with :data:`WARM_MODULES`): the same ipykernel, environment and working
+    directory as a plain launch, no limits (the launcher's ``0 0``, but for its file size
+    limit of 64 MB)."""
+    from jupyter_client.kernelspec import KernelSpecManager
+    from jupyter_client.manager import AsyncKernelManager
+
+    from bookkit.grading.forked_kernel import SERVER, ForkedProvisioner, ForkServer
+
+    server = ForkServer.shared(dict(os.environ), modules=WARM_MODULES)
+    specs = pathlib.Path(server.private, "kernels")  # removed with the server
+    if not specs.is_dir():
+        (specs / "warm").mkdir(parents=True)
+        (specs / "warm" / "kernel.json").write_text(json.dumps(
+            {"argv": [sys.executable, str(SERVER), "0", "0", "-f", "{connection_file}"],
+             "display_name": "Python 3 (forked)", "language": "python"}))
+    km = AsyncKernelManager(kernel_name="warm", kernel_id=str(uuid.uuid4()),
+                            kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(specs)]))
+    km.provisioner = ForkedProvisioner(kernel_id=km.kernel_id, kernel_spec=km.kernel_spec,
+                                       parent=km)
+    km.provisioner.server = server
+    return km
+
+
+@functools.cache
+def _warm_worker_class() -> type:
+    """jupyter-cache's worker of ``local-parallel`` (``ExecutionWorkerLocalMProc``), with
+    the kernel of :func:`_warm_manager`."""
+    from jupyter_cache.executors.basic import ExecutionWorkerLocalMProc
+    from jupyter_cache.executors.utils import single_nb_execution
+
+    class WarmWorker(ExecutionWorkerLocalMProc):
+        @staticmethod
+        def execute(project_nb: Any, data: Any) -> Any:
+            cwd = str(pathlib.Path(project_nb.uri).parent)
+            return single_nb_execution(project_nb.nb, cwd=cwd, timeout=data.timeout,
+                                       allow_errors=data.allow_errors, km=_warm_manager())
+
+    return WarmWorker
+
+
+class _WarmWorker:
+    """What the pool runs for each notebook: :func:`_warm_worker_class`'s worker, built in
+    the pool's process (a class defined in a function does not pickle, and jupyter-cache
+    is imported only where it runs)."""
+
+    def __call__(self, data: Any) -> Any:
+        return _warm_worker_class()()(data)
+
+
 def _run_one_at_a_time(executor: Any, timeout: int) -> Any:
     """``executor.run_and_cache()`` of jupyter-cache's ``local-parallel``, with each worker
-    given one notebook at a time (``chunksize=1``) instead of ``Pool.map``'s chunks."""
+    given one notebook at a time (``chunksize=1``) instead of ``Pool.map``'s chunks, and
+    the kernels forked (:class:`_WarmWorker`)."""
     from jupyter_cache.executors.base import ExecutorRunResult
-    from jupyter_cache.executors.basic import (
-        REPORT_LEVEL,
-        ExecutionWorkerLocalMProc,
-        ProcessData,
-    )
+    from jupyter_cache.executors.basic import REPORT_LEVEL, ProcessData
 
     records = executor.get_records(clear_tracebacks=True)
     executor.logger.info(f"Executing {len(records)} notebook(s) over pool of "
@@ -170,7 +236,9 @@ def _run_one_at_a_time(executor: Any, timeout: int) -> Any:
     multiprocessing.log_to_stderr(REPORT_LEVEL if level == logging.INFO else level)
     work = [ProcessData(r.pk, r.uri, executor.cache, timeout, False) for r in records]
     with multiprocessing.Pool() as pool:
-        results = list(pool.imap(ExecutionWorkerLocalMProc(), work, chunksize=1))
+        results = list(pool.imap(_WarmWorker(), work, chunksize=1))
+        pool.close()  # the workers end normally (not terminated), their fork servers with
+        pool.join()  # them, each removing its folder
     return ExecutorRunResult(succeeded=[uri for code, uri in results if code == 0],
                              excepted=[uri for code, uri in results if code == 1],
                              errored=[uri for code, uri in results if code == 2])

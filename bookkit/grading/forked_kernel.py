@@ -109,7 +109,7 @@ class ForkServer:
     """
 
     _lock = threading.Lock()
-    _current: ClassVar[dict[bool, ForkServer]] = {}  # by sandboxed
+    _current: ClassVar[dict[tuple[bool, tuple[str, ...]], ForkServer]] = {}  # by mode, modules
 
     def __init__(self, env: dict[str, str], modules: tuple[str, ...] = PRELOAD,
                  sandboxed: bool = False) -> None:
@@ -131,15 +131,17 @@ class ForkServer:
         multiprocessing.util.Finalize(self, self.close, exitpriority=10)  # a pool worker's end
 
     @classmethod
-    def shared(cls, env: dict[str, str], sandboxed: bool = False) -> ForkServer:
-        """The server of this process (one sandboxed, one not), started with ``env`` on
-        first use."""
+    def shared(cls, env: dict[str, str], sandboxed: bool = False,
+               modules: tuple[str, ...] = PRELOAD) -> ForkServer:
+        """The server of this process (one sandboxed, one not, for each set of
+        ``modules``), started with ``env`` on first use."""
+        key = (sandboxed, tuple(modules))
         with cls._lock:
-            server = cls._current.get(sandboxed)
+            server = cls._current.get(key)
             if server is None or server.owner != os.getpid() or server.process.poll() is not None:
                 if server is not None:
                     server.close()
-                server = cls._current[sandboxed] = cls(env, sandboxed=sandboxed)
+                server = cls._current[key] = cls(env, modules=key[1], sandboxed=sandboxed)
             return server
 
     def fork(self, request: dict[str, Any], timeout: float) -> int:

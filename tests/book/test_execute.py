@@ -63,3 +63,44 @@ def test_a_build_is_read_back_and_shared_only_for_the_same_code_and_package(tmp_
     # outputs of other package code are never read back
     (cache / nbcache.STAMP).write_text("0" * 64 + "\n")
     assert nbcache.executed_notebook(full, cache) is None
+
+
+#: a cell of each kind the book's kernels must give as a kernel started from scratch does:
+#: matplotlib's inline figure in the book's retina format (set when bookkit is imported),
+#: a SymPy result shown as LaTeX, and which process ran it
+_KINDS = """
+import os
+import matplotlib.pyplot as plt
+import sympy as sp
+import bookkit  # noqa: F401  (the retina figure format)
+x = sp.Symbol("x")
+display(sp.integrate(sp.cos(x) ** 3, x))
+plt.figure(figsize=(2, 1.5)); plt.plot([0, 1], [1, 0]); plt.show()
+print(os.getppid())
+"""
+
+
+def test_the_book_kernels_are_forked_and_give_what_a_fresh_kernel_gives(tmp_path):
+    import base64
+    import os
+
+    import nbformat
+    from nbclient import NotebookClient
+
+    notebook = _book(tmp_path / "book", _KINDS)
+    assert execute.execute(notebook.parent) == 0
+    warm = nbcache.executed_notebook(notebook, notebook.parent / "_build" / ".jupyter_cache")
+    cold = nbformat.read(notebook, as_version=4)
+    NotebookClient(cold, kernel_name="python3",
+                   resources={"metadata": {"path": str(notebook.parent)}}).execute()
+    (w_math, w_figure, w_pid), (c_math, c_figure, c_pid) = (
+        nb.cells[0].outputs for nb in (warm, cold))
+    assert w_math["data"] == c_math["data"] and "text/latex" in w_math["data"]
+    # the same PNG, twice the pixels of its displayed size
+    assert w_figure["data"] == c_figure["data"] and "image/png" in w_figure["data"]
+    assert w_figure["metadata"] == c_figure["metadata"]
+    png = base64.b64decode(w_figure["data"]["image/png"])
+    assert int.from_bytes(png[16:20], "big") == 2 * w_figure["metadata"]["image/png"]["width"]
+    # the cold kernel is nbclient's child (this process's); the warm one is the fork
+    # server's, in the execute's pool
+    assert int(c_pid["text"]) == os.getpid() and int(w_pid["text"]) != os.getpid()
