@@ -46,6 +46,7 @@ import yaml
 import bookkit
 import oscillators
 from bookkit.cache import copy_executions, fresh_cache
+from bookkit.grading.forked_kernel import SERVER, ForkedProvisioner, ForkServer
 
 __all__ = ["WARM_MODULES", "compile_packages", "execute", "toc_notebooks"]
 
@@ -178,8 +179,6 @@ def _warm_manager() -> Any:
     limit of 64 MB)."""
     from jupyter_client.kernelspec import KernelSpecManager
     from jupyter_client.manager import AsyncKernelManager
-
-    from bookkit.grading.forked_kernel import SERVER, ForkedProvisioner, ForkServer
 
     server = ForkServer.shared(dict(os.environ), modules=WARM_MODULES)
     specs = pathlib.Path(server.private, "kernels")  # removed with the server
