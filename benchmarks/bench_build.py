@@ -194,9 +194,12 @@ def main() -> int:
     if args.record:
         readme = ROOT / "benchmarks" / "README.md"
         stamp = datetime.date.today().isoformat()
+        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT,
+                                capture_output=True, text=True).stdout.strip()
         head = readme.read_text().split("<!-- results -->")[0] if readme.exists() else ""
         readme.write_text(f"{head}<!-- results -->\n\n## Measured {stamp} on {os.cpu_count()} "
-                          f"cores\n\n{table}\n")
+                          f"cores\n\n(`make bench BENCH_ARGS=--record`, commit {commit}.)"
+                          f"\n\n{table}\n")
         print(f"recorded in {readme}")
     return 0
 
