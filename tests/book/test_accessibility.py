@@ -22,8 +22,9 @@ its time and have the same colours on every page (one Pygments stylesheet): thos
 measured in full on ``CODE_PAGE``, the page with the most code. Every other rule sees every
 element of every page. So each page has two axe runs: every rule outside the code cells'
 source, and every rule but colour contrast inside it (on ``CODE_PAGE``, one run of every
-rule on the whole page). Both share nothing between them, and together cost about two
-thirds of what a run of every other rule on the whole page and one of colour contrast did.
+rule on the whole page). The two contexts do not overlap; together they take about 15 %
+less CPU than a run of every other rule on the whole page and one of colour contrast
+outside the code (54 against 64 s over the full edition, measured side by side).
 
 Images whose alt text is missing are reported as such (``image-alt``): alt
 texts come from the figure cells' metadata.
