@@ -30,8 +30,6 @@ from __future__ import annotations
 
 import argparse
 import compileall
-import functools
-import json
 import logging
 import multiprocessing
 import os
@@ -42,11 +40,17 @@ import uuid
 from typing import Any
 
 import yaml
+from jupyter_cache import get_cache
+from jupyter_cache.executors import load_executor
+from jupyter_cache.executors.base import ExecutorRunResult
+from jupyter_cache.executors.basic import REPORT_LEVEL, ExecutionWorkerLocalMProc, ProcessData
+from jupyter_cache.executors.utils import single_nb_execution
+from jupyter_client.manager import AsyncKernelManager
 
 import bookkit
 import oscillators
 from bookkit.cache import copy_executions, fresh_cache
-from bookkit.grading.forked_kernel import SERVER, ForkedProvisioner, ForkServer
+from bookkit.grading.forked_kernel import ForkServer, forked_manager
 
 __all__ = ["WARM_MODULES", "compile_packages", "execute", "toc_notebooks"]
 
@@ -123,9 +127,6 @@ def execute(root: str | pathlib.Path = ".", *, cache: str = "_build/.jupyter_cac
     execute: 0 executed, 0 failed, 0 crashed, in ... s (the rest were cached)
     0
     """
-    from jupyter_cache import get_cache
-    from jupyter_cache.executors import load_executor
-
     root = pathlib.Path(root).resolve()
     cache_dir = root / cache
     if fresh_cache(cache_dir):
@@ -172,62 +173,32 @@ def compile_packages() -> list[pathlib.Path]:
     return roots
 
 
-def _warm_manager() -> Any:
+def _warm_manager() -> AsyncKernelManager:
     """A kernel manager whose kernel is forked by this process's fork server (started on
     first use, with :data:`WARM_MODULES`): the same ipykernel, environment and working
     directory as a plain launch, no limits (the launcher's ``0 0``, but for its file size
     limit of 64 MB)."""
-    from jupyter_client.kernelspec import KernelSpecManager
-    from jupyter_client.manager import AsyncKernelManager
-
     server = ForkServer.shared(dict(os.environ), modules=WARM_MODULES)
-    specs = pathlib.Path(server.private, "kernels")  # removed with the server
-    if not specs.is_dir():
-        (specs / "warm").mkdir(parents=True)
-        (specs / "warm" / "kernel.json").write_text(json.dumps(
-            {"argv": [sys.executable, str(SERVER), "0", "0", "-f", "{connection_file}"],
-             "display_name": "Python 3 (forked)", "language": "python"}))
-    km = AsyncKernelManager(kernel_name="warm", kernel_id=str(uuid.uuid4()),
-                            kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(specs)]))
-    km.provisioner = ForkedProvisioner(kernel_id=km.kernel_id, kernel_spec=km.kernel_spec,
-                                       parent=km)
-    km.provisioner.server = server
-    return km
+    # the kernel spec in the server's folder, removed with the server
+    return forked_manager(AsyncKernelManager, pathlib.Path(server.private, "kernels"), "warm",
+                          0, 0, server, "Python 3 (forked)", kernel_id=str(uuid.uuid4()))
 
 
-@functools.cache
-def _warm_worker_class() -> type:
-    """jupyter-cache's worker of ``local-parallel`` (``ExecutionWorkerLocalMProc``), with
-    the kernel of :func:`_warm_manager`."""
-    from jupyter_cache.executors.basic import ExecutionWorkerLocalMProc
-    from jupyter_cache.executors.utils import single_nb_execution
+class _WarmWorker(ExecutionWorkerLocalMProc):
+    """jupyter-cache's worker of ``local-parallel``, with the kernel of
+    :func:`_warm_manager`."""
 
-    class WarmWorker(ExecutionWorkerLocalMProc):
-        @staticmethod
-        def execute(project_nb: Any, data: Any) -> Any:
-            cwd = str(pathlib.Path(project_nb.uri).parent)
-            return single_nb_execution(project_nb.nb, cwd=cwd, timeout=data.timeout,
-                                       allow_errors=data.allow_errors, km=_warm_manager())
-
-    return WarmWorker
-
-
-class _WarmWorker:
-    """What the pool runs for each notebook: :func:`_warm_worker_class`'s worker, built in
-    the pool's process (a class defined in a function does not pickle, and jupyter-cache
-    is imported only where it runs)."""
-
-    def __call__(self, data: Any) -> Any:
-        return _warm_worker_class()()(data)
+    @staticmethod
+    def execute(project_nb: Any, data: ProcessData) -> Any:
+        cwd = str(pathlib.Path(project_nb.uri).parent)
+        return single_nb_execution(project_nb.nb, cwd=cwd, timeout=data.timeout,
+                                   allow_errors=data.allow_errors, km=_warm_manager())
 
 
 def _run_one_at_a_time(executor: Any, timeout: int) -> Any:
     """``executor.run_and_cache()`` of jupyter-cache's ``local-parallel``, with each worker
     given one notebook at a time (``chunksize=1``) instead of ``Pool.map``'s chunks, and
     the kernels forked (:class:`_WarmWorker`)."""
-    from jupyter_cache.executors.base import ExecutorRunResult
-    from jupyter_cache.executors.basic import REPORT_LEVEL, ProcessData
-
     records = executor.get_records(clear_tracebacks=True)
     executor.logger.info(f"Executing {len(records)} notebook(s) over pool of "
                          f"{os.cpu_count()} processors")

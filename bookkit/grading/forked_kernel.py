@@ -34,13 +34,17 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from jupyter_client.connect import KernelConnectionInfo
+from jupyter_client.kernelspec import KernelSpecManager
 from jupyter_client.provisioning import LocalProvisioner
 
 from bookkit.grading.sandbox import WORKDIR, server_command
 
-__all__ = ["PRELOAD", "ForkServer", "ForkedProcess", "ForkedProvisioner"]
+__all__ = ["PRELOAD", "ForkServer", "ForkedProcess", "ForkedProvisioner", "forked_manager"]
 
-SERVER = Path(__file__).with_name("limited_kernel.py")
+SERVER = Path(__file__).with_name("limited_kernel.py")  # run with --serve: the fork server
+#: the kernel spec's command line (the plain launch, and what the provisioner reads back):
+#: the same file as the server's, run as a launcher
+LAUNCHER = Path(__file__).with_name("limited_kernel.py")
 PRELOAD = ("numpy", "scipy.integrate", "scipy.optimize", "sympy", "matplotlib.pyplot",
            "IPython.display", "oscillators", "bookkit")
 
@@ -262,3 +266,29 @@ class ForkedProvisioner(LocalProvisioner):
         self.pid = self.pgid = pid
         self.cwd = request["cwd"]
         return self.connection_info
+
+
+def forked_manager(manager: type, specs: str | Path, name: str, memory_mb: int,
+                   cpu_seconds: int, server: ForkServer | None, display_name: str,
+                   **kwargs: Any) -> Any:
+    """A kernel manager of class ``manager`` (``AsyncKernelManager`` or a subclass) whose
+    kernel :class:`ForkedProvisioner` forks from ``server`` (None: a plain launch).
+
+    Its kernel spec ``name`` is written into the folder ``specs``: the command line of
+    ``limited_kernel.py`` with its limits (0: none), which the provisioner reads back.
+    ``kwargs`` go to the manager (its transport, say).
+    """
+    folder = Path(specs) / name
+    if not folder.is_dir():
+        folder.mkdir(parents=True)
+        argv = [sys.executable, str(LAUNCHER), str(memory_mb), str(cpu_seconds),
+                "-f", "{connection_file}"]
+        (folder / "kernel.json").write_text(json.dumps(
+            {"argv": argv, "display_name": display_name, "language": "python"}))
+    km = manager(kernel_name=name, kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(specs)]),
+                 **kwargs)
+    km.provisioner = ForkedProvisioner(kernel_id=km.kernel_id, kernel_spec=km.kernel_spec,
+                                       parent=km)
+    km.provisioner.server = server
+    return km
+

@@ -39,20 +39,18 @@ from typing import Any
 import nbformat
 import zmq
 import zmq.asyncio
-from jupyter_client.kernelspec import KernelSpecManager
 from jupyter_client.manager import AsyncKernelManager
 from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 from traitlets import default
 
 from bookkit.grading.extract import MAX_TEXT, parse_answers, read_code
-from bookkit.grading.forked_kernel import ForkedProvisioner, ForkServer
+from bookkit.grading.forked_kernel import ForkServer, forked_manager
 from bookkit.grading.sandbox import NOBODY, SOCKETS, WORKDIR, readonly_paths
 
 __all__ = ["Execution", "Limits", "run_submission"]
 
 KERNEL_NAME = "bookkit-graded"
-WRAPPER = Path(__file__).with_name("limited_kernel.py")
 MAX_MESSAGE = 16 * 2**20  # bytes of one message from a kernel
 
 
@@ -168,26 +166,17 @@ class _Manager(AsyncKernelManager):
 
 
 def _kernel_manager(specs: str, limits: Limits, sandboxed: bool) -> AsyncKernelManager:
-    folder = Path(specs) / KERNEL_NAME
-    folder.mkdir(parents=True)
     cpu = math.ceil(limits.notebook_seconds + limits.startup_seconds) + 10
-    argv = [sys.executable, str(WRAPPER), str(limits.memory_mb), str(cpu),
-            "-f", "{connection_file}"]
-    (folder / "kernel.json").write_text(json.dumps(
-        {"argv": argv, "display_name": "graded (limited)", "language": "python"}))
     server = ForkServer.shared(scrubbed_env(WORKDIR if sandboxed else tempfile.gettempdir()),
                                sandboxed)
     uid = NOBODY if sandboxed and os.geteuid() == 0 else None
     # sandboxed, the kernel's sockets are in a tmpfs of its own (the provisioner gives the
     # path); else in a folder of the server's
     sockets = specs if sandboxed else tempfile.mkdtemp(prefix="", dir=server.private)
-    km = _Manager(kernel_name=KERNEL_NAME, kernel_id=str(uuid.uuid4()),
-                  kernel_spec_manager=KernelSpecManager(kernel_dirs=[specs]),
-                  transport="ipc", ip=os.path.join(sockets, "k"),
-                  connection_file=os.path.join(sockets, "kernel.json"))
-    km.provisioner = ForkedProvisioner(kernel_id=km.kernel_id, kernel_spec=km.kernel_spec,
-                                       parent=km)
-    km.provisioner.server = server
+    km = forked_manager(_Manager, specs, KERNEL_NAME, limits.memory_mb, cpu, server,
+                        "graded (limited)", kernel_id=str(uuid.uuid4()), transport="ipc",
+                        ip=os.path.join(sockets, "k"),
+                        connection_file=os.path.join(sockets, "kernel.json"))
     km.provisioner.startup_seconds = limits.startup_seconds
     if sandboxed:
         km.provisioner.sandbox = {"sockets": SOCKETS, "workdir": WORKDIR, "uid": uid,

@@ -91,9 +91,10 @@ OPEN_ALL = """() => {
 WIDE_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
     .filter(pre => pre.offsetParent !== null && pre.scrollWidth > pre.clientWidth)
     .map(pre => pre.textContent.split('\\n').reduce((a, b) => a.length > b.length ? a : b))"""
-#: Every shown ``pre`` of a code cell that shows fewer than ``width`` characters (its inner
-#: width over that of a character of its font), and how many shown ones are in a solution.
-NARROW_CODE = """(width) => {
+#: The shown ``pre``s of the code cells: how many (a page whose blocks did not open would
+#: show fewer), how many are in a solution, and each that shows fewer than ``width``
+#: characters (its inner width over that of a character of its font).
+SHOWN_CODE = """(width) => {
   const shown = [...document.querySelectorAll('div.cell_input pre')]
     .filter(pre => pre.offsetParent !== null);
   const narrow = shown.filter(pre => {
@@ -106,12 +107,9 @@ NARROW_CODE = """(width) => {
     const inner = pre.clientWidth - parseFloat(style.paddingLeft)
                   - parseFloat(style.paddingRight);
     return Math.floor(inner / char) < width; });
-  return {narrow: narrow.map(pre => pre.textContent.slice(0, 60)),
+  return {shown: shown.length, narrow: narrow.map(pre => pre.textContent.slice(0, 60)),
           in_solutions: shown.filter(pre => pre.closest('.solution') !== null).length};
 }"""
-#: How many code cells are shown (a page whose blocks did not open would show fewer).
-SHOWN_CODE = """() => [...document.querySelectorAll('div.cell_input pre')]
-    .filter(pre => pre.offsetParent !== null).length"""
 #: The theme's scan for scrollable blocks (debounced) has run since the blocks opened: every
 #: block that scrolls has a tab stop. A page where it never runs fails here, by time-out.
 SETTLED = """() => [...document.querySelectorAll('pre, .cell_output > .output')]
@@ -203,6 +201,7 @@ def screenshot(page, path: str, folder: pathlib.Path) -> pathlib.Path:
     """The viewport of ``page`` (the site's ``path``) with ``SCREENSHOTS[path]`` in view,
     written into ``folder``."""
     page.locator(SCREENSHOTS[path]).first.scroll_into_view_if_needed()
+    folder.mkdir(exist_ok=True)
     target = folder / (path.replace("/", "_").removesuffix(".html") + ".png")
     target.unlink(missing_ok=True)
     page.screenshot(path=str(target), full_page=False)
@@ -267,15 +266,14 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = (),
             assert all(run.response["passes"] for run in runs), f"axe did not run on {path}"
             result.audited += 1
             result.wide_code += [f"{path}: {line}" for line in page.evaluate(WIDE_CODE)]
-            widths = page.evaluate(NARROW_CODE, CODE_WIDTH)
-            result.narrow_code += [f"{path}: {line}" for line in widths["narrow"]]
-            result.code_cells += page.evaluate(SHOWN_CODE)
+            code = page.evaluate(SHOWN_CODE, CODE_WIDTH)
+            result.narrow_code += [f"{path}: {line}" for line in code["narrow"]]
+            result.code_cells += code["shown"]
             result.broken_images += [f"{path}: {src}" for src in page.evaluate(BROKEN_IMAGES)]
             if at_load:
                 result.solutions[path] = (at_load, page.evaluate(SOLUTIONS_SHOWN))
-                result.solution_code[path] = widths["in_solutions"]
+                result.solution_code[path] = code["in_solutions"]
             if screenshots is not None and path in SCREENSHOTS:
-                screenshots.mkdir(exist_ok=True)
                 result.screenshots.append(screenshot(page, path, screenshots))
             for v in (v for run in runs for v in run.response["violations"]):
                 targets = [" ".join(n["target"]) for n in v["nodes"][:3]]
