@@ -46,7 +46,7 @@ book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . --builder html $(JB_FLAGS)
 
 test: $(STAMP) $(AXE_JS)
-	$(PY) -m pytest -n $(JOBS) --dist loadfile -rfEs --durations=15 $(PYTEST_ARGS)
+	$(PY) -m pytest -n $(JOBS) --dist loadfile --no-loadscope-reorder -rfEs --durations=15 $(PYTEST_ARGS)
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

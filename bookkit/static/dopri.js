@@ -3,7 +3,7 @@
  * The browser has no scipy: this is the one integrator the static pages run (a classic
  * script, so that it works from file:// too). It is the method of scipy's RK45 (the same
  * tableau, error estimate and step-size rule) with Hairer's fourth-order dense output
- * (DOPRI5's "contd5"), and the tests in tests/book/test_live_explorers.py hold it to
+ * (DOPRI5's "contd5"), and the tests in tests/book/live_explorers.py hold it to
  * scipy's solve_ivp.
  *
  *   OscDopri.solve(f, t0, y0, t1, {rtol, atol, events, maxSteps})

@@ -24,7 +24,7 @@
  *              the derivation from phi (oscillators.teaching.live.relaxation_live),
  *              integrated by OscRosenbrock (rosenbrock.js); the phase plane is (x, w).
  *   The friction modes are the logic of oscillators.models.friction (coulomb.py, belt.py)
- *   written a second time; tests/book/test_live_explorers.py holds the two together.
+ *   written a second time; tests/book/live_explorers.py holds the two together.
  *
  * window.OscLive.explorers[id] exposes run(params, start, tEnd) and the drawing's state
  * for the tests.

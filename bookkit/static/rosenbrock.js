@@ -16,7 +16,7 @@
  *   W U_i = f(y + sum_j a_ij U_j) + sum_j (c_ij / h) U_j,   y1 = y + sum_i m_i U_i.
  * The step-size rule is the usual 0.9 err^(-1/4), between 0.2 and 6 times, no growth
  * after a rejection; the dense output between steps is the cubic Hermite interpolant of
- * y and f at both ends. tests/book/test_live_explorers.py holds it to scipy's
+ * y and f at both ends. tests/book/live_explorers.py holds it to scipy's
  * solve_ivp(Radau) on a stiff problem and the relaxation explorer to oscillators.simulate.
  *
  *   OscRosenbrock.solve(f, jac, t0, y0, t1, {rtol, atol, maxSteps})

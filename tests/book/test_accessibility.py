@@ -1,10 +1,12 @@
 """One visit to every page of both built editions, in headless Chromium: an axe-core audit
-(issue #17) and the checks every page must pass in a browser.
+(issue #17), the checks every page must pass in a browser, and the live explorers worked.
 
-Each page of the full edition (``_build/html``) and of the student edition
-(``_student/_build/html``, audited in ``test_accessibility_student.py``, so that the two
-audits can run on the two cores at once) is loaded in one browser context, one after the
-other, with every request to another host blocked and counted (none is allowed), its math
+The full edition (``_build/html``) is audited in two halves: here every page but the
+exercises, and the twelve exercise pages in ``test_accessibility_exercises.py``, which
+runs this module's tests on its own half; the student edition (``_student/_build/html``)
+in ``test_accessibility_student.py``. Three modules, so that under ``pytest -n 2 --dist
+loadfile`` they share the two cores. Each page is loaded in one browser context, one after
+the other, with every request to another host blocked and counted (none is allowed), its math
 typeset and its collapsed blocks opened, and audited by axe-core against WCAG 2.0 and 2.1,
 levels A and AA. The audit must find nothing.
 
@@ -39,6 +41,11 @@ On three pages of the full edition (``SCREENSHOTS``) it takes a screenshot for a
 look at, into ``_build/screenshots``. One visit per page, since loading and typesetting a
 page costs more than any of the checks.
 
+On each page of the full edition with a live explorer, the explorers are worked (held to
+the Python engine, clicked, driven from the keyboard: :func:`live_explorers.check_live_page`)
+once its blocks are open and before axe runs, so that axe audits the explorers in the
+state a reader's clicks and keys leave them in, and a console error they cause is caught.
+
 A page of the student edition whose article is byte-identical to the same page of the full
 edition (:func:`same_article_pages`) is not visited again: everything it shows a reader
 was audited on the full edition's page, and the page frame around it is audited on every
@@ -54,6 +61,7 @@ from urllib.parse import urlparse
 
 import pytest
 from builtsite import SITE, axe
+from live_explorers import LIVE_PAGES, check_live_page
 from test_browser import LOCAL, browser  # noqa: F401 (browser: the fixture, reused)
 from test_code_width import CODE_WIDTH
 
@@ -70,6 +78,9 @@ SCREENSHOTS = {
     "book/sections/5-1-conservative-oscillator.html": "#fig-5-3",
     "book/exercises/exercise-5-03.html": ".solution.dropdown img",
 }
+#: the pages without math (every other page must have its math typeset)
+WITHOUT_MATH = {"book/coverage.html", "book/errata.html", "book/instructors.html",
+                "genindex.html", "prf-prf.html", "search.html"}
 #: every rule outside the code cells' source; every rule but colour contrast inside it
 OUTSIDE_CODE = {"exclude": [[".cell_input"]]}
 INSIDE_CODE = {"include": [[".cell_input"]]}
@@ -137,8 +148,10 @@ SOLUTIONS_SHOWN = """() => [...document.querySelectorAll('.solution.dropdown')].
 
 @dataclass
 class Audit:
-    """What one pass over every page of an edition found (each page is visited once)."""
+    """What one pass over the pages of an edition found (each page is visited once)."""
 
+    #: the pages of the pass (redirects left out), audited or ``shared``
+    pages: list[str] = field(default_factory=list)
     violations: list[str] = field(default_factory=list)
     external: list[str] = field(default_factory=list)
     wide_code: list[str] = field(default_factory=list)
@@ -158,6 +171,8 @@ class Audit:
     shared: list[str] = field(default_factory=list)
     #: the screenshots written (SCREENSHOTS, full edition only)
     screenshots: list[pathlib.Path] = field(default_factory=list)
+    #: page with live explorers -> the first of its live checks that failed ("" if none)
+    live: dict[str, str] = field(default_factory=dict)
 
 
 ARTICLE = re.compile(r'<article class="bd-article"[^>]*>(.*?)</article>', re.S)
@@ -197,6 +212,18 @@ def _is_redirect(root: pathlib.Path, path: str) -> bool:
     return 'http-equiv="Refresh"' in (root / path).read_text(encoding="utf-8")
 
 
+def edition_pages(root: pathlib.Path) -> list[str]:
+    """The pages of the built site ``root`` a reader reads: all but the redirect
+    (``index.html``, only a refresh to the first chapter)."""
+    return [path for path in site_pages(root) if not _is_redirect(root, path)]
+
+
+def is_exercise(path: str) -> bool:
+    """Whether ``path`` is an exercise page (the half ``test_accessibility_exercises.py``
+    audits)."""
+    return "/exercises/" in path
+
+
 def screenshot(page, path: str, folder: pathlib.Path) -> pathlib.Path:
     """The viewport of ``page`` (the site's ``path``) with ``SCREENSHOTS[path]`` in view,
     written into ``folder``."""
@@ -208,11 +235,12 @@ def screenshot(page, path: str, folder: pathlib.Path) -> pathlib.Path:
     return target
 
 
-def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = (),
-          screenshots: pathlib.Path | None = None) -> Audit:
-    """Audit every page of ``root`` with axe, and measure its code cells at 1280 px; the
+def audit(chromium, base_url: str, root: pathlib.Path, pages: list[str], shared: list[str] = (),
+          screenshots: pathlib.Path | None = None, live: bool = False) -> Audit:
+    """Audit the ``pages`` of ``root`` with axe, and measure their code cells at 1280 px; the
     pages in ``shared`` (audited in the other edition) only get their images checked. With
-    ``screenshots`` (a folder), the pages of ``SCREENSHOTS`` are photographed there."""
+    ``screenshots`` (a folder), the pages of ``SCREENSHOTS`` are photographed there; with
+    ``live``, the live explorers of the pages in ``LIVE_PAGES`` are worked before axe runs."""
     runner = axe()
     context = chromium.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
@@ -227,7 +255,8 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = (),
             r.abort()
 
     page.route("**/*", route)
-    result = Audit(external=external, shared=list(shared))
+    result = Audit(pages=list(pages), external=external,
+                   shared=[path for path in shared if path in pages])
     # console errors are the page's own until the audit starts: axe then fetches the
     # stylesheets itself, and resolves the theme's ``@import "../basic.css"`` against the
     # site's root (a 404 of axe's, not of the page)
@@ -240,9 +269,7 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = (),
     page.on("console", lambda m: m.type == "error" and error(f"{m.text} ({m.location['url']})"))
     page.on("pageerror", lambda e: error(str(e)))
     try:
-        for path in site_pages(root):
-            if _is_redirect(root, path):  # index.html: only a refresh to the first chapter
-                continue
+        for path in result.pages:
             if path in result.shared:
                 result.broken_images += missing_images(root, path)
                 continue
@@ -256,9 +283,12 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = (),
                 result.untypeset += [f"{path}: {t}" for t in page.evaluate(UNTYPESET)]
             at_load = page.evaluate(SOLUTIONS_SHOWN)
             page.evaluate(OPEN_ALL)  # clicks each solution's title, as a reader would
-            current[0] = None
             page.wait_for_function(SETTLED, timeout=10000)
             page.wait_for_function(STILL, timeout=10000)
+            if live and path in LIVE_PAGES:
+                result.live[path] = _work_live_explorers(page, path)
+                page.wait_for_function(STILL, timeout=10000)
+            current[0] = None
             runs = [runner.run(page, context=None if path == CODE_PAGE else OUTSIDE_CODE,
                                options=OPTIONS)]
             if path != CODE_PAGE and page.locator(".cell_input").count():
@@ -286,40 +316,49 @@ def audit(chromium, base_url: str, root: pathlib.Path, shared: list[str] = (),
     return result
 
 
+def _work_live_explorers(page, path: str) -> str:
+    """The live checks of ``path`` on ``page``: "" if all pass, else what failed first."""
+    try:
+        check_live_page(page, path)
+    except Exception as error:  # an assertion or the browser's error, reported by the test
+        return f"{type(error).__name__}: {error}"
+    return ""
+
+
 @pytest.fixture(scope="module")
 def full_audit(browser, site_url) -> Audit:  # noqa: F811
+    """The full edition's pages but the exercises (audited in
+    ``test_accessibility_exercises.py``)."""
     assert (SITE / CODE_PAGE).exists()
-    return audit(browser, site_url, SITE, screenshots=SITE.parent / "screenshots")
+    pages = [path for path in edition_pages(SITE) if not is_exercise(path)]
+    assert len(pages) >= 10 and CODE_PAGE in pages
+    return audit(browser, site_url, SITE, pages, screenshots=SITE.parent / "screenshots",
+                 live=True)
 
+
+# The tests of a half of the full edition: test_accessibility_exercises.py imports them,
+# so that pytest runs them there on its own ``full_audit``.
 
 def test_full_edition_has_no_wcag_violations(full_audit):
-    assert full_audit.audited >= 20
+    assert full_audit.pages and full_audit.audited == len(full_audit.pages)
     assert full_audit.external == [], f"requests leaving the machine: {full_audit.external}"
     assert full_audit.violations == [], "\n".join(full_audit.violations)
 
 
-def check_pages_load(result: Audit, pages: int) -> None:
+def check_pages_load(result: Audit) -> None:
     """Every page loaded offline, without console errors, its math typeset and its images."""
-    assert result.audited + len(result.shared) >= pages
+    assert result.pages and result.audited + len(result.shared) == len(result.pages)
     assert result.external == [], f"requests leaving the machine: {result.external}"
     assert result.errors == [], f"console errors: {result.errors[:5]}"
-    # all but the search, index and proof pages
-    assert result.typeset_pages + len(result.shared) >= pages - 6
+    with_math = [path for path in result.pages if path not in WITHOUT_MATH]
+    assert result.typeset_pages + len(result.shared) >= len(with_math)
     assert result.untypeset == [], f"math left untypeset: {result.untypeset[:3]}"
     assert result.broken_images == [], f"images that did not load: {result.broken_images[:3]}"
 
 
 def test_every_page_of_the_full_edition_loads_offline_typesets_its_math_and_images(
         full_audit):
-    check_pages_load(full_audit, 20)
-
-
-def test_exercise_solutions_start_collapsed_and_open_on_click(full_audit):
-    pages = {p for p in site_pages(SITE) if "/exercises/" in p}
-    assert len(pages) == 12 and set(full_audit.solutions) == pages
-    for path, (at_load, clicked) in full_audit.solutions.items():
-        assert not any(at_load), f"{path}: a solution is open before any click"
-        assert all(clicked), f"{path}: a solution did not open on click"
+    check_pages_load(full_audit)
 
 
 def test_no_code_cell_of_the_full_edition_scrolls_sideways_at_1280_px(full_audit):
@@ -332,12 +371,21 @@ def test_every_code_cell_shows_the_lint_line_length_at_1280_px(full_audit):
     # on every page, solutions and check cells opened; the exercise pages' solutions do
     # have code cells (measured, so shown)
     assert full_audit.narrow_code == [], "\n".join(full_audit.narrow_code[:5])
-    assert len(full_audit.solution_code) == 12 and all(full_audit.solution_code.values())
+    solutions = [path for path in full_audit.pages if is_exercise(path)]
+    assert sorted(full_audit.solution_code) == solutions
+    assert all(full_audit.solution_code.values())
 
 
 def test_screenshots_for_a_person_to_look_at(full_audit):
-    assert len(full_audit.screenshots) == len(SCREENSHOTS)
+    assert len(full_audit.screenshots) == len(set(SCREENSHOTS) & set(full_audit.pages))
     assert all(shot.stat().st_size > 10_000 for shot in full_audit.screenshots)
+
+
+def test_live_explorers_agree_with_the_python_engine_and_answer_the_reader(full_audit):
+    # every check of live_explorers.py, on each page of the half that has a live explorer
+    assert sorted(full_audit.live) == [path for path in LIVE_PAGES if path in full_audit.pages]
+    failed = {path: why for path, why in full_audit.live.items() if why}
+    assert not failed, "\n\n".join(f"{path}: {why}" for path, why in failed.items())
 
 
 def test_the_audit_finds_a_planted_violation(browser):  # noqa: F811

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 from builtsite import ROOT, SITE
-from test_accessibility import Audit, audit, check_pages_load, same_article_pages
+from test_accessibility import Audit, audit, check_pages_load, edition_pages, same_article_pages
 from test_browser import browser  # noqa: F401 (the fixture, reused)
 
 STUDENT = ROOT / "_student" / "_build" / "html"
@@ -18,11 +18,13 @@ STUDENT = ROOT / "_student" / "_build" / "html"
 
 @pytest.fixture(scope="module")
 def student_audit(browser, student_site_url) -> Audit:  # noqa: F811
-    return audit(browser, student_site_url, STUDENT, same_article_pages(SITE, STUDENT))
+    return audit(browser, student_site_url, STUDENT, edition_pages(STUDENT),
+                 same_article_pages(SITE, STUDENT))
 
 
 def test_student_edition_has_no_wcag_violations(student_audit):
-    assert student_audit.audited + len(student_audit.shared) >= 20
+    assert len(student_audit.pages) >= 20
+    assert student_audit.audited + len(student_audit.shared) == len(student_audit.pages)
     assert student_audit.external == [], f"requests leaving the machine: {student_audit.external}"
     assert student_audit.violations == [], "\n".join(student_audit.violations)
 
@@ -34,5 +36,6 @@ def test_no_code_cell_of_the_student_edition_is_too_narrow_at_1280_px(student_au
 
 
 def test_every_student_page_loads_offline_typesets_its_math_and_images(student_audit):
-    check_pages_load(student_audit, 20)
+    assert len(student_audit.pages) >= 20
+    check_pages_load(student_audit)
     assert student_audit.solutions == {}, "a solution block in the student edition"

@@ -3,7 +3,7 @@
 Every live explorer of a notebook (``osc.explorers.x_explorer(...)``, a cell that runs
 only in a kernel) has its static twin, the same call with ``static=True``, whose output is
 the live explorer that the reader's browser computes (``<div class="osc-live">``, worked
-in headless Chromium by ``test_live_explorers.py``); no page shows a frame player of
+in headless Chromium by ``live_explorers.py`` during the audit); no page shows a frame player of
 precomputed frames any more.
 """
 
