@@ -13,11 +13,13 @@ from __future__ import annotations
 import ast
 import html
 import json
+import math
 import re
 
 import pytest
 import sympy
 from builtsite import ROOT, chapter_pages, require_site
+from sympy.core.function import AppliedUndef
 
 from bookkit.check_entry import MAX_UNEXPLAINED_TOLERANCE, SOURCES, CheckEntry
 from bookkit.sphinxext import CHECK_TABLE_HTML, figure_pins
@@ -48,6 +50,19 @@ def _all(recorded):
     return [(page, e) for page, entries in recorded.items() for e in entries]
 
 
+def _not_zero(expr: sympy.Expr) -> bool:
+    """Whether ``expr`` is not identically zero: first by its value at one point of its
+    symbols (a value clearly off zero proves it, and is far cheaper than simplifying),
+    then, where that shows nothing (a zero there, or undefined functions), by ``simplify``."""
+    if not expr.atoms(AppliedUndef, sympy.Derivative):
+        symbols = sorted(expr.free_symbols, key=str)
+        value = expr.subs({s: sympy.Rational(3 + k, 7 + 2 * k) for k, s in enumerate(symbols)})
+        value = value.evalf(30)
+        if value.is_number and value.is_finite and abs(value) > 1e-20:
+            return True
+    return sympy.simplify(expr) != 0
+
+
 def _moved(e: CheckEntry) -> list[str]:
     """What still passes when the target moves: an empty list means the entry can fail."""
     if e.compare == "number":
@@ -60,7 +75,7 @@ def _moved(e: CheckEntry) -> list[str]:
         except ValueError:  # not text the grammar reads back (e.g. Subs): compare as text
             return [] if e.computed != f"({e.target})*8/7" else ["*8/7"]
         shift = target / 7 if target != 0 else sympy.Rational(1, 7)
-        return [] if sympy.simplify(target + shift - computed) != 0 else ["+1/7"]
+        return [] if _not_zero(target + shift - computed) else ["+1/7"]
     return [] if e.computed != f"{e.target} (moved)" else ["moved"]
 
 
@@ -181,3 +196,22 @@ def test_no_computed_side_contains_its_textbook_literal():
 def test_the_literal_scan_can_fail():
     call = ast.parse('checks.number("x", "6.312", float("6.312"), ref="Ex. 5.3")').body[0]
     assert "6.312" in _literals(call.value.args[2])
+
+
+def test_an_entry_that_passes_wherever_its_target_moves_is_found():
+    def entry(compare: str, computed: str, target: str, **numbers: float) -> CheckEntry:
+        return CheckEntry(name="planted", compare=compare, source="textbook", textbook=target,
+                          computed=computed, target=target, tolerance="", passed=True,
+                          **numbers)
+
+    # an infinite tolerance; a formula already one seventh off its target (so the moved
+    # target matches it), with and without an undefined function; and entries that can fail
+    assert _moved(entry("number", "1.0", "1.0", target_value=1.0, tolerance_value=math.inf,
+                        computed_value=1.0))
+    assert _moved(entry("formula", "8*eps*a**2/7", "eps*a**2"))
+    assert _moved(entry("formula", "8*Derivative(x(t), t)/7", "Derivative(x(t), t)"))
+    assert not _moved(entry("number", "1.0", "1.0", target_value=1.0, tolerance_value=1e-3,
+                            computed_value=1.0))
+    assert not _moved(entry("formula", "eps*a**2", "eps*a**2"))
+    assert not _moved(entry("formula", "sqrt(1 - eps)*a", "sqrt(1 - eps)*a"))
+    assert not _moved(entry("formula", "Derivative(x(t), t)", "Derivative(x(t), t)"))
