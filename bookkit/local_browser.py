@@ -3,8 +3,15 @@
 :func:`served` serves a folder on 127.0.0.1 (the standard library's threading HTTP server
 on a free port, quiet); :func:`chromium_path` finds Debian's Chromium, which Playwright
 drives (it must not download a browser of its own); :data:`CHROMIUM_ARGS` starts it
-without any of the background connections a closed network refuses. Used by
+without any of the background connections a closed network refuses, and with no host name
+but this machine's resolving, so that a page cannot reach another host even where a
+network is up; :func:`record_external` lists what a page asked of other hosts. Used by
 :mod:`bookkit.pdf` and by the browser tests in ``tests/book``.
+
+The attempts are recorded from Playwright's request events rather than by routing every
+request through Playwright (``page.route``), which would turn the browser's cache off and
+send each request through the driver and back: a page of the book would fetch its 45
+stylesheets, scripts and fonts afresh, for about 0.9 s of CPU more per page.
 
 Examples
 --------
@@ -26,12 +33,19 @@ import shutil
 import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
+from typing import Any
+from urllib.parse import urlparse
 
-__all__ = ["CHROMIUM_ARGS", "chromium_path", "served"]
+__all__ = ["CHROMIUM_ARGS", "LOCAL_HOSTS", "chromium_path", "is_external", "record_external",
+           "served"]
 
+#: The hosts of this machine (``""``: a URL without one, e.g. ``about:blank``).
+LOCAL_HOSTS = frozenset({"127.0.0.1", "localhost", "::1", ""})
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                  "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync"]
+                 "--disable-component-update", "--disable-sync",
+                 # every other host name fails to resolve: nothing leaves the machine
+                 "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE localhost, EXCLUDE 127.0.0.1"]
 
 
 class _Quiet(http.server.SimpleHTTPRequestHandler):
@@ -51,6 +65,26 @@ def served(folder: str | pathlib.Path) -> Iterator[str]:
     finally:
         server.shutdown()
         server.server_close()
+
+
+def is_external(url: str) -> bool:
+    """Whether a request for ``url`` would leave the machine (``data:`` and ``blob:`` do not).
+
+    Examples
+    --------
+    >>> is_external("http://127.0.0.1:8000/a.css"), is_external("https://cdn.example/m.js")
+    (False, True)
+    """
+    return not url.startswith(("data:", "blob:")) and \
+        (urlparse(url).hostname or "") not in LOCAL_HOSTS
+
+
+def record_external(page: Any) -> list[str]:
+    """The URLs of every request the Playwright ``page`` makes to another host, in a list
+    that grows while the page runs (with :data:`CHROMIUM_ARGS`, none of them is answered)."""
+    external: list[str] = []
+    page.on("request", lambda request: is_external(request.url) and external.append(request.url))
+    return external
 
 
 def chromium_path() -> str:

@@ -40,9 +40,8 @@ from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
-from urllib.parse import urlparse
 
-from bookkit.local_browser import CHROMIUM_ARGS, chromium_path, served
+from bookkit.local_browser import CHROMIUM_ARGS, chromium_path, record_external, served
 
 __all__ = ["PdfResult", "build_pdf", "build_singlehtml", "pdf_path", "print_pdf", "setup"]
 
@@ -152,22 +151,13 @@ def print_pdf(html: str | pathlib.Path, out: str | pathlib.Path,
 
     html, out = pathlib.Path(html), pathlib.Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    external: list[str] = []
-
-    def route(r) -> None:  # r: a playwright Route
-        host = urlparse(r.request.url).hostname or ""
-        if host in ("127.0.0.1", "localhost") or r.request.url.startswith(("data:", "blob:")):
-            r.continue_()
-        else:
-            external.append(r.request.url)
-            r.abort()
 
     site = next(p for p in html.parents if (p / "_static").is_dir())
     with served(site) as url, sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium_path(), args=CHROMIUM_ARGS)
         try:
             page = browser.new_page()
-            page.route("**/*", route)
+            external = record_external(page)
             page.goto(f"{url}/{html.relative_to(site).as_posix()}", wait_until="load",
                       timeout=120_000)
             chapters = page.evaluate(_PREPARE)

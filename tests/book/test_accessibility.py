@@ -57,13 +57,14 @@ from __future__ import annotations
 import pathlib
 import re
 from dataclasses import dataclass, field
-from urllib.parse import urlparse
 
 import pytest
 from builtsite import SITE, axe
 from live_explorers import LIVE_PAGES, check_live_page
-from test_browser import LOCAL, browser  # noqa: F401 (browser: the fixture, reused)
+from test_browser import browser  # noqa: F401 (the fixture, reused)
 from test_code_width import CODE_WIDTH
+
+from bookkit.local_browser import record_external
 
 pytest.importorskip("axe_playwright_python.sync_playwright")
 
@@ -244,17 +245,7 @@ def audit(chromium, base_url: str, root: pathlib.Path, pages: list[str], shared:
     runner = axe()
     context = chromium.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
-    external: list[str] = []
-
-    def route(r) -> None:
-        if (urlparse(r.request.url).hostname or "") in LOCAL or \
-                r.request.url.startswith(("data:", "blob:")):
-            r.continue_()
-        else:
-            external.append(r.request.url)
-            r.abort()
-
-    page.route("**/*", route)
+    external = record_external(page)
     result = Audit(pages=list(pages), external=external,
                    shared=[path for path in shared if path in pages])
     # console errors are the page's own until the audit starts: axe then fetches the

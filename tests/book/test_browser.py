@@ -10,16 +10,12 @@ the browser tests.
 
 from __future__ import annotations
 
-from urllib.parse import urlparse
-
 import pytest
 from builtsite import chromium_path, require
 
-from bookkit.local_browser import CHROMIUM_ARGS
+from bookkit.local_browser import CHROMIUM_ARGS, record_external
 
 playwright_api = pytest.importorskip("playwright.sync_api")
-
-LOCAL = {"127.0.0.1", "localhost", "::1", ""}
 
 
 @pytest.fixture(scope="module")
@@ -33,25 +29,17 @@ def browser():
 
 
 class Visit:
-    """Open a page with every non-local request blocked and recorded."""
+    """Open a page; every request to another host is recorded (and, with CHROMIUM_ARGS,
+    never answered)."""
 
     def __init__(self, browser, url: str):
         self.context = browser.new_context(viewport={"width": 1280, "height": 900})
         self.page = self.context.new_page()
-        self.external: list[str] = []
+        self.external = record_external(self.page)
         self.errors: list[str] = []
         self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))
-        self.page.route("**/*", self._route)
         self.page.goto(url, wait_until="load")
-
-    def _route(self, route) -> None:
-        host = urlparse(route.request.url).hostname or ""
-        if host in LOCAL or route.request.url.startswith(("data:", "blob:")):
-            route.continue_()
-        else:
-            self.external.append(route.request.url)
-            route.abort()
 
     def typeset(self) -> None:
         """Wait until MathJax has finished with the page."""
@@ -83,3 +71,14 @@ def test_search_finds_van_der_pol(visit):
     results.first.wait_for(timeout=20000)
     assert results.count() >= 1
     assert v.external == [] and v.errors == []
+
+
+def test_a_request_for_another_host_is_recorded_and_never_answered(visit):
+    v = visit("book/intro.html")
+    outcome = v.page.evaluate("""async () => {
+      try { await fetch('http://example.org/x.js'); return 'answered'; }
+      catch (e) { return 'refused'; } }""")
+    v.page.set_content('<img src="https://cdn.example.net/pic.png">')
+    v.page.wait_for_load_state("load")
+    assert outcome == "refused"
+    assert v.external == ["http://example.org/x.js", "https://cdn.example.net/pic.png"]
