@@ -54,8 +54,10 @@ def chromium_path() -> str | None:
 
 
 @functools.cache
-def axe() -> object:
-    """The axe-core runner of every audit: an ``axe_playwright_python`` ``Axe`` on ``AXE_JS``.
+def axe(configuration: str = "") -> object:
+    """The axe-core runner of every audit: an ``axe_playwright_python`` ``Axe`` on ``AXE_JS``;
+    with ``configuration`` (the argument of ``axe.configure``, as JSON), axe is configured
+    so each time the runner injects it into a page.
 
     Not the older axe bundled in ``axe-playwright-python``, whose colour-contrast rule is 3-4
     times slower (see the Makefile's AXE_CORE). Skips (fails under CI) when it is missing.
@@ -68,7 +70,8 @@ def axe() -> object:
     from axe_playwright_python.sync_playwright import Axe
 
     require(AXE_JS.is_file(), f"no axe-core in {AXE_JS}: `make venv` installs it with npm")
-    return Axe.from_file(AXE_JS)
+    script = AXE_JS.read_text(encoding="utf-8")
+    return Axe(script + (f"\naxe.configure({configuration});" if configuration else ""))
 
 
 def toc_files() -> list[str]:

@@ -22,11 +22,13 @@ Colour contrast, by far the costliest rule, is measured on every page except ins
 code cells' source (``.cell_input``), whose thousands of highlighted tokens take most of
 its time and have the same colours on every page (one Pygments stylesheet): those are
 measured in full on ``CODE_PAGE``, the page with the most code. Every other rule sees every
-element of every page. So each page has two axe runs: every rule outside the code cells'
-source, and every rule but colour contrast inside it (on ``CODE_PAGE``, one run of every
-rule on the whole page). The two contexts do not overlap; together they take about 15 %
-less CPU than a run of every other rule on the whole page and one of colour contrast
-outside the code (54 against 64 s over the full edition, measured side by side).
+element of every page. So each page has one axe run of every rule on the whole page, with
+the colour-contrast rule told to leave out the code cells' source (``CONTRAST_OUTSIDE_CODE``,
+an ``axe.configure`` of that rule's selector, made each time axe is injected); on
+``CODE_PAGE`` the rule is left as axe ships it. One run instead of two (every rule outside
+the code cells' source, then every rule but contrast inside it, which covered the same)
+saves the second run's setup on each page: over the full edition's audit, 151 and 141 CPU
+s against 140 and 167 (two runs each, alternated), a saving within this machine's noise.
 
 Images whose alt text is missing are reported as such (``image-alt``): alt
 texts come from the figure cells' metadata.
@@ -54,6 +56,7 @@ other page. Its images are checked on disk instead.
 
 from __future__ import annotations
 
+import json
 import pathlib
 import re
 from dataclasses import dataclass, field
@@ -82,10 +85,9 @@ SCREENSHOTS = {
 #: the pages without math (every other page must have its math typeset)
 WITHOUT_MATH = {"book/coverage.html", "book/errata.html", "book/instructors.html",
                 "genindex.html", "prf-prf.html", "search.html"}
-#: every rule outside the code cells' source; every rule but colour contrast inside it
-OUTSIDE_CODE = {"exclude": [[".cell_input"]]}
-INSIDE_CODE = {"include": [[".cell_input"]]}
-NO_CONTRAST = {**OPTIONS, "rules": {CONTRAST: {"enabled": False}}}
+#: axe.configure's argument: colour contrast everywhere but in the code cells' source
+CONTRAST_OUTSIDE_CODE = json.dumps(
+    {"rules": [{"id": CONTRAST, "selector": "*:not(.cell_input, .cell_input *)"}]})
 # every collapsed block open (solutions, toggles, <details>), so that axe sees its content:
 # one click on each collapsed block's toggle button (for an admonition the click reaches its
 # title's handler, as a reader's click on the title does; a second click, on the title and
@@ -242,7 +244,7 @@ def audit(chromium, base_url: str, root: pathlib.Path, pages: list[str], shared:
     pages in ``shared`` (audited in the other edition) only get their images checked. With
     ``screenshots`` (a folder), the pages of ``SCREENSHOTS`` are photographed there; with
     ``live``, the live explorers of the pages in ``LIVE_PAGES`` are worked before axe runs."""
-    runner = axe()
+    runners = {True: axe(), False: axe(CONTRAST_OUTSIDE_CODE)}  # key: path == CODE_PAGE
     context = chromium.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
     external = record_external(page)
@@ -280,11 +282,8 @@ def audit(chromium, base_url: str, root: pathlib.Path, pages: list[str], shared:
                 result.live[path] = _work_live_explorers(page, path)
                 page.wait_for_function(STILL, timeout=10000)
             current[0] = None
-            runs = [runner.run(page, context=None if path == CODE_PAGE else OUTSIDE_CODE,
-                               options=OPTIONS)]
-            if path != CODE_PAGE and page.locator(".cell_input").count():
-                runs.append(runner.run(page, context=INSIDE_CODE, options=NO_CONTRAST))
-            assert all(run.response["passes"] for run in runs), f"axe did not run on {path}"
+            run = runners[path == CODE_PAGE].run(page, options=OPTIONS)
+            assert run.response["passes"], f"axe did not run on {path}"
             result.audited += 1
             result.wide_code += [f"{path}: {line}" for line in page.evaluate(WIDE_CODE)]
             code = page.evaluate(SHOWN_CODE, CODE_WIDTH)
@@ -296,7 +295,7 @@ def audit(chromium, base_url: str, root: pathlib.Path, pages: list[str], shared:
                 result.solution_code[path] = code["in_solutions"]
             if screenshots is not None and path in SCREENSHOTS:
                 result.screenshots.append(screenshot(page, path, screenshots))
-            for v in (v for run in runs for v in run.response["violations"]):
+            for v in run.response["violations"]:
                 targets = [" ".join(n["target"]) for n in v["nodes"][:3]]
                 note = " (alt text missing: set it in the figure cell's metadata)" \
                     if v["id"] == "image-alt" else ""
@@ -386,6 +385,14 @@ def test_the_audit_finds_a_planted_violation(browser):  # noqa: F811
         page.set_content('<html lang="en"><title>t</title><main><img src="data:,">'
                          '<p style="color:#bbb;background:#fff">low contrast</p></main></html>')
         ids = {v["id"] for v in axe().run(page, options=OPTIONS).response["violations"]}
+        # in the code cells' source colour contrast is measured on CODE_PAGE only
+        page.set_content('<html lang="en"><title>t</title><main><div class="cell_input">'
+                         '<pre style="color:#bbb;background:#fff">x = 1</pre></div>'
+                         '<p style="color:#bbb;background:#fff">low contrast</p></main></html>')
+        found = {run: [" ".join(n["target"]) for v in axe(*config).run(page, options=OPTIONS)
+                       .response["violations"] if v["id"] == CONTRAST for n in v["nodes"]]
+                 for run, config in (("everywhere", ()), ("outside", (CONTRAST_OUTSIDE_CODE,)))}
     finally:
         context.close()
     assert {"image-alt", "color-contrast"} <= ids
+    assert found == {"everywhere": ["pre", "p"], "outside": ["p"]}
