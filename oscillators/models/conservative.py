@@ -222,7 +222,9 @@ def point_on_curve(
         acc = -(y1 * y2 * vs**2 + g * y1) / (1 + y1**2)
         h, h1 = lambdify_in(expr, ("x",)), lambdify_in(y1, ("x",))
         h2 = lambdify_in(y2, ("x",))
-        dfx, dfv = (lambdify_in(sp.simplify(sp.diff(acc, s)), ("x", "v")) for s in (xs, vs))
+        # the derivatives as sympy writes them: simplifying them took 0.3-0.9 s per curve,
+        # for the same values (their denominators are powers of 1 + y'^2 > 0)
+        dfx, dfv = (lambdify_in(sp.diff(acc, s), ("x", "v")) for s in (xs, vs))
         jac = lambda x, v: (dfx(x, v), dfv(x, v))  # noqa: E731
         eq = rf"(1 + y'^2)\ddot x + y'y''\dot x^2 + {g:g}\,y' = 0,\quad y = {sp.latex(expr)}"
     elif callable(y):
