@@ -11,7 +11,8 @@ network is up; :func:`record_external` lists what a page asked of other hosts. U
 The attempts are recorded from Playwright's request events rather than by routing every
 request through Playwright (``page.route``), which would turn the browser's cache off and
 send each request through the driver and back: a page of the book would fetch its 45
-stylesheets, scripts and fonts afresh, for about 0.9 s of CPU more per page.
+stylesheets, scripts and fonts afresh (about 0.9 s of CPU more for a page loaded by itself;
+over the whole audit the difference was within the machine's noise).
 
 Examples
 --------
