@@ -41,10 +41,9 @@ from bookkit.grading.sandbox import WORKDIR, server_command
 
 __all__ = ["PRELOAD", "ForkServer", "ForkedProcess", "ForkedProvisioner", "forked_manager"]
 
-SERVER = Path(__file__).with_name("limited_kernel.py")  # run with --serve: the fork server
-#: the kernel spec's command line (the plain launch, and what the provisioner reads back):
-#: the same file as the server's, run as a launcher
+#: the kernel spec's command line (the plain launch, and what the provisioner reads back)
 LAUNCHER = Path(__file__).with_name("limited_kernel.py")
+SERVER = LAUNCHER  # the same file, run with --serve: the fork server
 PRELOAD = ("numpy", "scipy.integrate", "scipy.optimize", "sympy", "matplotlib.pyplot",
            "IPython.display", "oscillators", "bookkit")
 
@@ -291,4 +290,3 @@ def forked_manager(manager: type, specs: str | Path, name: str, memory_mb: int,
                                        parent=km)
     km.provisioner.server = server
     return km
-

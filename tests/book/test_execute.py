@@ -1,6 +1,11 @@
 """Parallel pre-execution into the build's cache: which notebooks, and when the cache empties."""
 
+import base64
+import os
 import pathlib
+
+import nbformat
+from nbclient import NotebookClient
 
 from bookkit import cache as nbcache
 from bookkit import execute
@@ -81,12 +86,6 @@ print(os.getppid())
 
 
 def test_the_book_kernels_are_forked_and_give_what_a_fresh_kernel_gives(tmp_path):
-    import base64
-    import os
-
-    import nbformat
-    from nbclient import NotebookClient
-
     notebook = _book(tmp_path / "book", _KINDS)
     assert execute.execute(notebook.parent) == 0
     warm = nbcache.executed_notebook(notebook, notebook.parent / "_build" / ".jupyter_cache")
